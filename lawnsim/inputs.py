@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
+import queue
 import threading
 from dataclasses import dataclass
 
@@ -324,35 +325,70 @@ def lawn_pixels_of(ground: GroundMap, params: Parameters) -> int:
 # -- calling a kernel ---------------------------------------------------------------------------
 
 
+def _serve_kernels(jobs: queue.SimpleQueue) -> None:
+    """Run kernel jobs from ``jobs`` until a ``None`` arrives."""
+    import numba
+
+    while (job := jobs.get()) is not None:
+        try:
+            # numba's thread count is per thread: the caller's, not this thread's default
+            numba.set_num_threads(job["threads"])
+            job["value"] = job["kernel"](*job["args"])
+        except BaseException as err:  # handed to the calling thread
+            job["error"] = err
+        finally:
+            job["done"].set()
+
+
+class _KernelThread:
+    """A long-lived daemon thread that runs one calling thread's kernels, one at a time.
+
+    A new thread for every call would cost the OpenMP thread team numba's parallel kernels
+    start in each new calling thread (measured: about 10 ms a call, a third of a 1000-run
+    batch made of 36 calls). Each calling thread gets its own (dask worker threads run side
+    by side); when the calling thread ends, its kernel thread is told to stop. A daemon thread
+    never holds up the end of the process.
+    """
+
+    def __init__(self):
+        self.jobs: queue.SimpleQueue = queue.SimpleQueue()
+        # the thread holds the queue, not self, so self goes away with the caller's thread
+        threading.Thread(target=_serve_kernels, args=(self.jobs,), name="lawnsim-kernel", daemon=True).start()
+
+    def __del__(self):
+        self.jobs.put(None)
+
+
+_KERNEL_THREADS = threading.local()
+
+
 def call_kernel(kernel, *args, stop: np.ndarray):
-    """Call ``kernel(*args)`` in a worker thread and return what it returns.
+    """Call ``kernel(*args)`` in the kernels' worker thread and return what it returns.
 
     The kernel must release the GIL (``nogil=True``) and look at ``stop`` (a uint8 array of
-    one element that ``args`` also hand it) now and then. On Ctrl-C the call sets
-    ``stop[0] = 1``, waits up to :data:`STOP_WAIT_S` for the kernel to return and raises
+    one element that ``args`` also hand it) now and then; it runs with the calling thread's
+    number of numba threads (``numba.set_num_threads`` is per thread). On Ctrl-C the call
+    sets ``stop[0] = 1``, waits up to :data:`STOP_WAIT_S` for the kernel to return and raises
     ``KeyboardInterrupt``. A ``MemoryError`` inside the kernel comes out as
-    :class:`MemoryLimitError`.
+    :class:`MemoryLimitError`. Calls from several threads run side by side.
     """
-    outcome: dict = {}
+    import numba
 
-    def target():
-        try:
-            outcome["value"] = kernel(*args)
-        except BaseException as err:  # handed to the calling thread below
-            outcome["error"] = err
-
-    worker = threading.Thread(target=target, name="lawnsim-kernel", daemon=True)
-    worker.start()
+    worker = getattr(_KERNEL_THREADS, "worker", None)
+    if worker is None:
+        worker = _KERNEL_THREADS.worker = _KernelThread()
+    job = {"kernel": kernel, "args": args, "threads": numba.get_num_threads(), "done": threading.Event()}
+    worker.jobs.put(job)
     try:
-        while worker.is_alive():
-            worker.join(0.05)
+        while not job["done"].wait(0.05):
+            pass
     except KeyboardInterrupt:
         stop[0] = 1
-        worker.join(STOP_WAIT_S)
+        job["done"].wait(STOP_WAIT_S)
         raise
-    if "error" in outcome:
-        error = outcome["error"]
+    if "error" in job:
+        error = job["error"]
         if isinstance(error, MemoryError):
             raise MemoryLimitError(f"out of memory in the simulation kernel: {error}") from None
         raise error
-    return outcome["value"]
+    return job["value"]
