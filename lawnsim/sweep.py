@@ -1080,7 +1080,7 @@ def run(
 
     Examples
     --------
-    The table of notebook 02 (``data/dt_n_sweep.csv``), number for number:
+    The table of notebook 02 (``data/dt_n_sweep.parquet``), number for number:
 
     >>> ground = lawnsim.read_map("maps/small_house.csv")                    # doctest: +SKIP
     >>> result = lawnsim.sweep.run(ground, 7200, grid={"dt": DTS, "n": NS},  # doctest: +SKIP
