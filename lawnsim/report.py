@@ -123,7 +123,8 @@ def build_report(data_dir="data", maps_dir="maps", out_dir="report") -> Path:
     ------
     ReportError
         If a table is missing, lacks a column the report needs, holds a value
-        of the wrong kind there (the message names file, line and column), or
+        of the wrong kind there (the message names the file, the line of a CSV
+        or the row of a Parquet table, and the column), or
         lacks the rows the report quotes. Nothing is written then.
     MapError
         If a map is missing or malformed.
