@@ -122,9 +122,8 @@ def test_a_fresh_run_reproduces_outputs_and_tables_under_strict_nbval(tmp_path):
         written = tmp_path / table
         assert written.is_file(), f"{TABLES[table]} wrote no {table}"
         assert_same_table(written, ROOT / "data" / table)
-    assert sorted(p.name for p in tmp_path.iterdir() if p.suffix in (".csv", ".parquet")) == sorted(TABLES), (
-        "a notebook writes a table that TABLES does not list"
-    )
+    unlisted = sorted(p.name for p in tmp_path.iterdir() if p.suffix in (".csv", ".parquet") and p.name not in TABLES)
+    assert not unlisted, f"the notebooks write tables that TABLES does not list (nor checks): {', '.join(unlisted)}"
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
