@@ -38,6 +38,8 @@ TABLES = {  # table in data/ -> the notebook that writes it (data/README.md docu
     "my_map_summary.csv": "06-my-map.ipynb",
     "disc_convergence.parquet": "07-realistic-mower.ipynb",
     "exact_vs_stepped.parquet": "07-realistic-mower.ipynb",
+    "real_garden_runs.parquet": "10-real-garden.ipynb",
+    "real_garden_summary.csv": "10-real-garden.ipynb",
 }
 NBVAL_TIMEOUT_S = 900
 KERNEL_ENVIRONMENT = {  # as scripts/run_notebooks.py runs them
