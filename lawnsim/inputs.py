@@ -208,14 +208,15 @@ def lawn_pixels_of(ground: GroundMap, params: Parameters) -> int:
 # -- calling a kernel ---------------------------------------------------------------------------
 
 
-def call_kernel(kernel, *args, stop: np.ndarray):
+def call_kernel(kernel, *args, stop: np.ndarray, poll=None):
     """Call ``kernel(*args)`` in a worker thread and return what it returns.
 
     The kernel must release the GIL (``nogil=True``) and look at ``stop`` (a uint8 array of
     one element that ``args`` also hand it) now and then. On Ctrl-C the call sets
     ``stop[0] = 1``, waits up to :data:`STOP_WAIT_S` for the kernel to return and raises
     ``KeyboardInterrupt``. A ``MemoryError`` inside the kernel comes out as
-    :class:`MemoryLimitError`.
+    :class:`MemoryLimitError`. ``poll``, if given, is called every 50 ms while the kernel
+    runs (a progress bar reading a counter the kernel writes).
     """
     outcome: dict = {}
 
@@ -230,6 +231,8 @@ def call_kernel(kernel, *args, stop: np.ndarray):
     try:
         while worker.is_alive():
             worker.join(0.05)
+            if poll is not None:
+                poll()
     except KeyboardInterrupt:
         stop[0] = 1
         worker.join(STOP_WAIT_S)

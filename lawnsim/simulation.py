@@ -205,7 +205,8 @@ def _simulate_mower(ground, params, mower: Mower, seed, keep_trace, max_redraws)
             np.empty(2, dtype=np.float64),
             stop,
         )
-        status = call_kernel(walk, grounds, motion, machine, plan, tally, np.uint32(seed), stop=stop)
+        status = call_kernel(walk, grounds, motion, machine, plan, tally, np.uint32(seed), records.NO_SCHEDULE,
+                             stop=stop)
         if status == records.TRACE_FULL:  # an exact trace longer than its buffer: again, with room for all of it
             trace_rows = int(tally.counter[records.N_TRACE])
             check_memory({"the trace": 24 * trace_rows}, "use keep_trace=False or a shorter duration")

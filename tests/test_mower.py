@@ -33,7 +33,8 @@ def test_seed_model_is_unchanged_by_the_general_kernel(small_house):
         np.empty((4, 2)), np.empty((18001, 2)), np.empty(0), np.empty((0, 2)), np.empty(2), np.zeros(1, np.uint8),
     )
     status = walk(ground_record(small_house, mower), motion_record(small_house, params, 10_000),
-                  machine_record(small_house, params, mower), plan_record(small_house, params, mower), tally, np.uint32(3))
+                  machine_record(small_house, params, mower), plan_record(small_house, params, mower), tally, np.uint32(3),
+                  records.NO_SCHEDULE)
     assert status == records.OK
     np.testing.assert_array_equal(tally.trace, seed_run.trace)
     np.testing.assert_array_equal(tally.first_cut, seed_run.first_cut_s)

@@ -21,6 +21,12 @@ moves
     The strategies' choice of the next move (random, spiral, greedy, route).
 walk
     The one walk of the realistic mower (the phase machine) and its parallel batch.
+schedule
+    The mowing timer: when the daily windows open and close (the walk's ``PARKED`` phase).
+growth
+    Grass growth: heights from last-cut times, their integrals, samples of the lawn.
+weeks
+    Multi-week grass-growth runs in parallel.
 
 Kernels that neither allocate nor return arrays are compiled with numba's NRT
 (reference counting) switched off (:data:`kernel`): numba otherwise increments and

@@ -1,4 +1,4 @@
-"""Recording cuts (numba): the point cutter, the disc cutter and first-cut times.
+"""Recording cuts (numba): the point cutter, the disc cutter, first-cut times and every pass.
 
 A lawn pixel (side ``1/n`` cell) is cut once, at the first time the cutter reaches
 it: :func:`mark` sets it in ``Tally.cut_map``, stores the time in
@@ -14,6 +14,9 @@ coverage at any time and the time to any coverage level follow exactly.
 - :func:`cut_capsule` is the disc cutter: every lawn pixel whose centre lies within
   ``r`` of the segment (the swept disc), row by row, by intersecting each pixel
   row's centre line with the capsule, so its cost is the rows plus the pixels marked.
+- :func:`cut_capsule_passes` is the disc cutter of a grass-growth run: every pass over a
+  pixel cuts it again (:mod:`lawnsim._kernels.growth` keeps its last-cut time), and the
+  recording is split at the sample times.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from collections import namedtuple
 
 from . import kernel
 from .grid import entered_square
+from .growth import base_height, flush_samples, record_cut, take_sample
 from .records import N_CUT
 
 INF = math.inf
@@ -211,28 +215,97 @@ def cut_capsule(lawn, n, tally, seg, r, exact_times):
         for px in range(col_lo, col_hi + 1):
             if cut_map[py, px] or not lawn[py // n, px // n]:
                 continue
-            t = seg.t1
-            if exact_times:
-                xc = (px + 0.5) / n
-                if length > 0.0:
-                    ux = dx / length
-                    uy = dy / length
-                    along = (xc - ax) * ux + (yc - ay) * uy
-                    across = -(xc - ax) * uy + (yc - ay) * ux
-                    s = along - math.sqrt(max(0.0, r * r - across * across))
-                    s = min(max(s, 0.0), length)
-                    t = seg.t0 + (seg.t1 - seg.t0) * s / length
-                else:
-                    t = seg.t0
+            t = _contact_time(seg, r, dx, dy, length, (px + 0.5) / n, yc) if exact_times else seg.t1
             mark(lawn, n, tally, px, py, t)
     if exact_times:
         _sort_tail(tally.cut_times, start, tally.counter[N_CUT])
 
 
 @kernel
+def _contact_time(seg, r, dx, dy, length, xc, yc):
+    """The time [s] at which a disc of radius ``r`` moving along ``seg`` (``(dx, dy)`` from its start
+    to its end, ``length`` long) first covers ``(xc, yc)``, a point of the capsule:
+    ``t0 + (t1 - t0) * s / length`` for the first such arc length ``s``."""
+    ax = seg.ax
+    ay = seg.ay
+    if length > 0.0:
+        ux = dx / length
+        uy = dy / length
+        along = (xc - ax) * ux + (yc - ay) * uy
+        across = -(xc - ax) * uy + (yc - ay) * ux
+        s = along - math.sqrt(max(0.0, r * r - across * across))
+        s = min(max(s, 0.0), length)
+        return seg.t0 + (seg.t1 - seg.t0) * s / length
+    return seg.t0
+
+
+@kernel
+def _capsule_pass(lawn, n, tally, seg, r, after, until):
+    """One pass of :func:`cut_capsule_passes`: the pixels of the capsule whose contact time ``t``
+    has ``after < t <= until``, each cut again (:func:`lawnsim._kernels.growth.record_cut`) and,
+    the first time, marked (:func:`mark`)."""
+    cut_map = tally.cut_map
+    sward = tally.sward
+    start = tally.counter[N_CUT]
+    dx = seg.bx - seg.ax
+    dy = seg.by - seg.ay
+    length = math.hypot(dx, dy)
+    row_lo = max(0, int(math.ceil((min(seg.ay, seg.by) - r) * n - 0.5)))
+    row_hi = min(cut_map.shape[0] - 1, int(math.floor((max(seg.ay, seg.by) + r) * n - 0.5)))
+    for py in range(row_lo, row_hi + 1):
+        yc = (py + 0.5) / n
+        lo, hi = _row_interval(seg, r, yc)
+        if lo > hi:
+            continue
+        col_lo = max(0, int(math.ceil(lo * n - 0.5)))
+        col_hi = min(cut_map.shape[1] - 1, int(math.floor(hi * n - 0.5)))
+        for px in range(col_lo, col_hi + 1):
+            if not lawn[py // n, px // n]:
+                continue
+            t = _contact_time(seg, r, dx, dy, length, (px + 0.5) / n, yc)
+            if t <= after or t > until:
+                continue
+            was_cut = cut_map[py, px]
+            if not was_cut:
+                mark(lawn, n, tally, px, py, t)
+            record_cut(sward, px, py, base_height(sward.growth, was_cut), t)
+    _sort_tail(tally.cut_times, start, tally.counter[N_CUT])
+
+
+@kernel
+def cut_capsule_passes(lawn, n, tally, seg, r):
+    """The disc cutter of a growth run (exact motion): every pass over a pixel cuts it.
+
+    Every lawn pixel whose centre lies within ``r`` of the segment is cut at its contact
+    time (as :func:`cut_capsule` with exact times), also when it was cut before. A sample
+    time ``ts`` inside ``[t0, t1)`` splits the recording, not the motion: the cuts at
+    ``t <= ts`` first, then the sample (:func:`lawnsim._kernels.growth.take_sample`), then
+    the rest, so a sample sees exactly the cuts up to its time and where the samples fall
+    changes neither the path nor any cut.
+    """
+    sward = tally.sward
+    flush_samples(lawn, n, tally.cut_map, sward, seg.t0)
+    after = -INF
+    while True:
+        k = sward.next[0]
+        if k < sward.sample_t.shape[0] and sward.sample_t[k] < seg.t1:
+            until = sward.sample_t[k]
+            _capsule_pass(lawn, n, tally, seg, r, after, until)
+            take_sample(lawn, n, tally.cut_map, sward, k)
+            sward.next[0] = k + 1
+            after = until
+        else:
+            _capsule_pass(lawn, n, tally, seg, r, after, INF)
+            return
+
+
+@kernel
 def cut_move(ground, motion, machine, tally, seg):
-    """Record the cuts of one straight move: the disc, or the point cutter of the motion."""
-    if machine.radius > 0.0:
+    """Record the cuts of one straight move: the disc, or the point cutter of the motion; in a growth
+    run (``tally.sward`` records), the disc cutter's every pass."""
+    if tally.sward.last.shape[0] > 0:
+        cut_capsule_passes(ground.lawn, machine.n, tally, seg, machine.radius)
+    elif machine.radius > 0.0:
         cut_capsule(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
     elif motion.exact:
         cut_path_pixels(ground.lawn, machine.n, tally, seg, motion.v, False)

@@ -48,7 +48,34 @@ Tally
     buffers' ends); ``events`` float64 (E, 2): ``(time [s], phase)`` at every change of
     phase; ``trace`` float64 (T, 2) [cells] and ``trace_t`` (T,) [s] (empty: no trace);
     ``path`` float64 (P, 2): scratch for the way home; ``final`` float64 (2,): the last
-    position; ``stop`` uint8 (1,): set to 1 from another thread to interrupt the run.
+    position; ``stop`` uint8 (1,): set to 1 from another thread to interrupt the run;
+    ``sward`` the grass-growth recorder (:data:`Sward`; :data:`NO_SWARD`, its default, records
+    nothing).
+Schedule
+    The mowing timer (:mod:`lawnsim._kernels.schedule`): ``on`` (False: the mower mows
+    whenever the run has time, as without a timer); ``start`` [s after midnight] and
+    ``length`` [s] of the daily mowing window; ``days`` a bit mask, bit ``d % 7`` set when
+    day ``d`` of the run (day 0 begins at ``t = 0``) has a window. Exact motion only.
+Growth
+    The grass (:mod:`lawnsim._kernels.growth`): ``rate`` float64 (D,), the growth rate
+    [mm/s] on day ``d`` of the run (the last day's rate holds after it); ``rise`` float64
+    (D,), the growth [mm] from ``t = 0`` to the start of day ``d``; ``h_cut`` the cutting
+    height, ``h_max`` the cap, ``h_start`` the height at ``t = 0`` of every pixel [mm].
+Sward
+    What a growth run records: ``growth`` (:data:`Growth`); ``last`` float64 (rows*n,
+    cols*n), each pixel's last-cut time [s] (0 until cut), shape (0, 0) to record no
+    growth; ``key`` float64 (rows*n, cols*n), ``G(last) - base`` (the growth to the last
+    cut minus the height then, so that the height at ``t`` is ``min(h_max, G(t) - key)``),
+    NaN off the lawn; ``window`` [s], the start of the window (to the end of the run) of the
+    per-pixel ``area`` [mm s] (the time-integral of the height) and ``peak`` [mm] (its
+    maximum), both float64 (rows*n, cols*n); ``sample_t`` float64 (S,) sorted sample
+    times [s]; ``thresholds`` (K,) heights [mm] and ``quantiles`` (Q,) in [0, 1];
+    ``snap`` int64 (S,): the height map of sample ``k`` goes to ``maps[snap[k]]``
+    (float64 (M, rows*n, cols*n), NaN off the lawn) unless ``snap[k] < 0``; the sample
+    outputs ``mean`` (S,), ``top`` (S,) [mm], ``above`` (S, K) (the fraction of the lawn
+    taller than each threshold), ``quant`` (S, Q) [mm]; ``scratch`` float64 (lawn
+    pixels,) and ``bins`` int64 (B,), room for the quantiles' selection; ``next`` int64
+    (1,), the samples taken so far.
 """
 
 from __future__ import annotations
@@ -58,7 +85,8 @@ from collections import namedtuple
 import numpy as np
 
 __all__ = [
-    "Ground", "Motion", "Machine", "Plan", "Tally", "SeedTally",
+    "Ground", "Motion", "Machine", "Plan", "Tally", "SeedTally", "Schedule", "Growth", "Sward",
+    "NO_SCHEDULE", "NO_SWARD", "PARKED",
     "OK", "TRAPPED", "TRACE_FULL", "EVENTS_FULL", "INTERRUPTED", "TOO_MANY_MOVES",
     "MOW", "HOME", "CHARGE", "BACK", "PHASE_NAMES",
     "RANDOM", "SPIRAL", "GREEDY", "ROUTE",
@@ -71,8 +99,30 @@ Machine = namedtuple("Machine", ["n", "radius", "run", "charge", "body"])
 Plan = namedtuple(
     "Plan", ["code", "route", "spiral_pitch", "spiral_bounces", "spiral_clearance", "greedy_candidates"]
 )
+Schedule = namedtuple("Schedule", ["on", "start", "length", "days"])
+Growth = namedtuple("Growth", ["rate", "rise", "h_cut", "h_max", "h_start"])
+Sward = namedtuple(
+    "Sward", ["growth", "last", "key", "window", "area", "peak", "sample_t", "thresholds", "quantiles", "snap", "mean",
+              "top", "above", "quant", "maps", "scratch", "bins", "next"]
+)
+
+
+def no_sward() -> Sward:
+    """A :data:`Sward` that records nothing (``last`` of shape (0, 0)); its fields have the types of
+    a recording one, so a kernel compiles once for both."""
+    none1 = np.empty(0, dtype=np.float64)
+    none2 = np.empty((0, 0), dtype=np.float64)
+    return Sward(Growth(none1, none1, 0.0, 0.0, 0.0), none2, none2, 0.0, none2, none2, none1, none1, none1,
+                 np.empty(0, dtype=np.int64), none1, none1, none2, none2, np.empty((0, 0, 0), dtype=np.float64),
+                 none1, np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64))
+
+
+NO_SWARD = no_sward()
+NO_SCHEDULE = Schedule(False, 0.0, 0.0, 0)
 Tally = namedtuple(
-    "Tally", ["cut_map", "first_cut", "cut_times", "counter", "events", "trace", "trace_t", "path", "final", "stop"]
+    "Tally", ["cut_map", "first_cut", "cut_times", "counter", "events", "trace", "trace_t", "path", "final", "stop",
+              "sward"],
+    defaults=(NO_SWARD,),
 )
 # The seed model's own, leaner record (lawnsim._kernels.seed): what a run counts.
 SeedTally = namedtuple(
@@ -92,7 +142,8 @@ MOW = 0
 HOME = 1  # driving home to charge
 CHARGE = 2
 BACK = 3  # driving from the station back to where a route was left
-PHASE_NAMES = {MOW: "mowing", HOME: "driving home", CHARGE: "charging", BACK: "driving back"}
+PARKED = 4  # at the station outside the mowing window (Schedule)
+PHASE_NAMES = {MOW: "mowing", HOME: "driving home", CHARGE: "charging", BACK: "driving back", PARKED: "parked"}
 
 # Motion rules of the strategies (lawnsim.strategies registers strategies by name).
 RANDOM = 0

@@ -5,6 +5,9 @@ with a charging station, stepped or exact motion. Its loop is the battery cycle:
 
     MOW -> HOME -> CHARGE -> MOW            (BACK to where a route was left, then MOW)
 
+and, under a mowing timer (:mod:`lawnsim._kernels.schedule`), ``PARKED`` at the station
+between the daily windows (``MOW -> HOME -> CHARGE -> PARKED -> MOW`` when a window closes);
+
 and each pass of the loop asks the motion for one move of the current phase:
 
 - stepped motion (``docs/model.md``, "Motion"): a move is one step of ``v*dt``, so the
@@ -37,9 +40,11 @@ from .moves import (
 )
 from .paths import advance, plan_home, way_back
 from .records import (
-    BACK, CHARGE, EVENTS_FULL, HOME, INTERRUPTED, MOW, N_CUT, N_EVENTS, N_TRACE, OK, ROUTE, SPIRAL, TOO_MANY_MOVES,
-    TRACE_FULL, TRAPPED, Tally,
+    BACK, CHARGE, EVENTS_FULL, HOME, INTERRUPTED, MOW, N_CUT, N_EVENTS, N_TRACE, OK, PARKED, ROUTE, SPIRAL,
+    TOO_MANY_MOVES, TRACE_FULL, TRAPPED, Schedule, Tally,
 )
+from .growth import empty_sward
+from .schedule import next_opening, window_end
 
 EPS = 1e-9  # [clock units] slack of the clock comparisons (exact motion's rounding); steps are integers
 POLL_EVERY = 4096  # moves between two looks at Tally.stop
@@ -267,7 +272,7 @@ def charge(motion, tally, state, charge_left, end):
 
 
 @entry
-def walk(ground, motion, machine, plan, tally, seed):
+def walk(ground, motion, machine, plan, tally, seed, schedule):
     """Run one mower from the station for the whole run; fill ``tally``.
 
     Parameters
@@ -276,6 +281,11 @@ def walk(ground, motion, machine, plan, tally, seed):
         The records of :mod:`lawnsim._kernels.records`.
     seed : int
         Seed of numba's MT19937 for this run.
+    schedule : Schedule
+        The mowing timer (exact motion only; ``NO_SCHEDULE``: mow all the time). Outside its
+        windows the mower is ``PARKED`` at the station: when a window closes it stops
+        mowing, drives home (cutting on the way), charges what it used and parks until the
+        next window opens; a route strategy's drive back finishes its leg first.
 
     Returns
     -------
@@ -293,15 +303,23 @@ def walk(ground, motion, machine, plan, tally, seed):
     end = motion.duration if motion.exact else float(motion.steps)
     state = State(ground.x0, ground.y0, 1.0, 0.0, 0.0)
     record_position(motion, tally, state)
-    cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0))
+    scheduled = schedule.on
+    closes = window_end(schedule, 0.0) if scheduled else math.inf  # [s] the mowing window closes
+    if closes >= 0.0:  # (a parked mower's blade does not turn)
+        cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0))
     ux, uy = random_direction()
     state = State(state.x, state.y, ux, uy, 0.0)
     drive = Drive(1, 0, plan.code == SPIRAL, ground.x0, ground.y0, 0.0, 0, 0.0)
     phase = MOW
-    record_event(tally, 0.0, MOW)
+    opens = 0.0  # [s] the next mowing window opens (PARKED)
+    if closes < 0.0:
+        phase = PARKED
+        opens = next_opening(schedule, 0.0)
+    record_event(tally, 0.0, phase)
     battery = machine.run > 0.0
     used = 0.0  # [clock] cutting since the last charge
     charge_left = 0.0
+    charge_due = machine.charge  # [clock] to charge at the station after the trip home
     n_path = 0
     target = 0
     resume_x = state.x
@@ -316,8 +334,20 @@ def walk(ground, motion, machine, plan, tally, seed):
         if motion.exact and moves > motion.max_moves:
             status = TOO_MANY_MOVES
             break
-        if phase == MOW:
+        if phase == MOW and scheduled and closes - state.clock <= EPS:  # the window has closed: home, to park
+            charge_due = machine.charge * min(1.0, used / machine.run) if battery else 0.0
+            used = 0.0
+            resume_x = state.x
+            resume_y = state.y
+            n_path = plan_home(ground, tally, state.x, state.y)
+            target = 0
+            phase = HOME if n_path > 0 else PARKED  # (no way home: parks where it is)
+            opens = next_opening(schedule, state.clock)
+            record_event(tally, state.clock, phase)
+        elif phase == MOW:
             t_end = end if not battery else min(end, state.clock + machine.run - used)
+            if scheduled:
+                t_end = min(t_end, closes)
             before = state.clock
             status, state, drive = mow(ground, motion, machine, plan, tally, state, drive, t_end)
             if status != OK:
@@ -325,6 +355,7 @@ def walk(ground, motion, machine, plan, tally, seed):
             used += state.clock - before
             if battery and used >= machine.run - EPS and end - state.clock > EPS:
                 used = 0.0
+                charge_due = machine.charge
                 n_path = plan_home(ground, tally, state.x, state.y)
                 if n_path > 0:
                     resume_x = state.x
@@ -337,13 +368,24 @@ def walk(ground, motion, machine, plan, tally, seed):
             if target >= n_path and end - state.clock > EPS:
                 if phase == HOME:
                     phase = CHARGE
-                    charge_left = machine.charge
+                    charge_left = charge_due
                     record_event(tally, seconds(motion, state.clock), CHARGE)
                 else:
                     phase = MOW
                     record_event(tally, seconds(motion, state.clock), MOW)
+        elif phase == PARKED:  # until the next window opens; then leave as from charging
+            state = State(state.x, state.y, state.ux, state.uy, min(end, opens))
+            record_position(motion, tally, state)
+            phase = CHARGE
+            charge_left = 0.0
         else:
             state, charge_left = charge(motion, tally, state, charge_left, end)
+        if phase == CHARGE and charge_left <= EPS and end - state.clock > EPS and scheduled:
+            closes = window_end(schedule, state.clock)
+            if closes < 0.0:  # charged outside the window: park
+                phase = PARKED
+                opens = next_opening(schedule, state.clock)
+                record_event(tally, state.clock, PARKED)
         if phase == CHARGE and charge_left <= EPS and end - state.clock > EPS:  # charged: leave
             if plan.code == ROUTE:  # back to where the route was left
                 phase = BACK
@@ -421,6 +463,7 @@ def batch_walk(ground, motion, machine, plan, seeds, checks, results):
             np.empty((path_rows, 2), dtype=np.float64),
             final[r],
             stop,
+            empty_sward(),
         )
-        status[r] = walk(ground, motion, machine, plan, tally, seeds[r])
+        status[r] = walk(ground, motion, machine, plan, tally, seeds[r], Schedule(False, 0.0, 0.0, 0))
         levels_and_checkpoints(tally.cut_times, tally.counter[N_CUT], checks, cut_at_checkpoint[r], time_at_level[r])

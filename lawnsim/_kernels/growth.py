@@ -1,0 +1,296 @@
+"""Grass growth (numba): each pixel's height from its last-cut time, and what a growth run records.
+
+The grass of every lawn pixel grows at the rate of the day, ``Growth.rate[d]`` [mm/s] on
+day ``d`` (``[d*DAY, (d+1)*DAY)`` s; the last day's rate holds after it), from the cutting
+height ``h_cut`` after a cut (from ``h_start`` at ``t = 0`` before the first one), capped at
+``h_max``. With ``G(t)`` the growth from 0 to ``t`` (piecewise linear, exact for a rate that
+is constant within each day), a pixel last cut at ``t_c`` is, at ``t >= t_c``,
+``min(h_max, h_cut + G(t) - G(t_c))`` tall. Heights are never stepped: the recorder keeps
+each pixel's last-cut time (:data:`lawnsim._kernels.records.Sward`) and computes heights and
+their time-integrals from it exactly.
+
+- :func:`record_cut` — a cut of one pixel at ``t``: adds the integral and the maximum of its
+  height over the part of ``[t_c, t]`` inside the recording window, then ``t_c = t``. The
+  cutters call it for every pass (:func:`lawnsim._kernels.cutting.cut_capsule_passes`).
+- :func:`take_sample` — the lawn at a sample time: mean, maximum, the fraction above each
+  threshold, quantiles (exact: the sorted heights) and optionally the whole height map.
+- :func:`flush_samples` / :func:`close_sward` — samples due before a time, and the end of a
+  run (the remaining samples, the open intervals closed at the end of the run).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from . import kernel
+from .records import Growth, Sward
+
+DAY = 86400.0  # [s]
+
+
+@kernel
+def growth_to(growth, t):
+    """``G(t)`` [mm]: the growth from ``t = 0`` to ``t`` [s] (``t >= 0``)."""
+    last = growth.rate.shape[0] - 1
+    d = min(int(t / DAY), last)
+    return growth.rise[d] + growth.rate[d] * (t - d * DAY)
+
+
+@kernel
+def base_height(growth, cut):
+    """The height [mm] a pixel grows from: ``h_cut`` once cut, ``h_start`` before."""
+    return growth.h_cut if cut else growth.h_start
+
+
+@kernel
+def height(growth, base, t_cut, t):
+    """Height [mm] at ``t`` of a pixel ``base`` mm tall at ``t_cut <= t``."""
+    return min(growth.h_max, base + growth_to(growth, t) - growth_to(growth, t_cut))
+
+
+@kernel
+def height_integral(growth, base, t_cut, lo, hi):
+    """``integral over [lo, hi] of the height [mm s]`` of a pixel ``base`` mm tall at ``t_cut <= lo <= hi``.
+
+    Exact for a rate constant within each day: day by day, the height is linear in time
+    until it meets the cap ``h_max`` and constant after.
+    """
+    if hi <= lo:
+        return 0.0
+    room = growth.h_max - base  # growth left before the cap [mm]
+    rise = growth_to(growth, lo) - growth_to(growth, t_cut)
+    if rise >= room:
+        return growth.h_max * (hi - lo)
+    last = growth.rate.shape[0] - 1
+    d = min(int(lo / DAY), last)
+    s = lo
+    total = 0.0
+    while s < hi:
+        e = hi if d == last else min(hi, (d + 1) * DAY)
+        rho = growth.rate[d]
+        tau = e - s
+        if rise + rho * tau <= room:
+            total += tau * (rise + 0.5 * rho * tau)
+            rise += rho * tau
+        else:  # the cap is reached inside this piece (rho > 0 here), and held to hi
+            tc = (room - rise) / rho
+            total += tc * (rise + 0.5 * rho * tc) + room * (hi - s - tc)
+            break
+        s = e
+        d += 1
+    return base * (hi - lo) + total
+
+
+@kernel
+def record_cut(sward, px, py, base, t):
+    """Pixel ``(px, py)``, ``base`` mm tall at its last cut, is cut at ``t`` [s]: its height over the
+    recording window is added to ``area`` and ``peak``, and its last-cut time becomes ``t``."""
+    t_cut = sward.last[py, px]
+    if t >= sward.window:
+        lo = max(t_cut, sward.window)
+        sward.area[py, px] += height_integral(sward.growth, base, t_cut, lo, t)
+        h = height(sward.growth, base, t_cut, t)
+        if h > sward.peak[py, px]:
+            sward.peak[py, px] = h
+    sward.last[py, px] = t
+    sward.key[py, px] = growth_to(sward.growth, t) - sward.growth.h_cut
+
+
+@kernel
+def start_sward(lawn, n, sward):
+    """Every lawn pixel ``h_start`` tall at ``t = 0`` (``last`` 0, ``key = -h_start``); ``key`` NaN off the lawn."""
+    rows, cols = sward.key.shape
+    for py in range(rows):
+        for px in range(cols):
+            sward.last[py, px] = 0.0
+            sward.key[py, px] = -sward.growth.h_start if lawn[py // n, px // n] else math.nan
+
+
+@kernel
+def _sift_down(values, start, stop):
+    root = start
+    while True:
+        child = 2 * root + 1
+        if child >= stop:
+            return
+        if child + 1 < stop and values[child + 1] > values[child]:
+            child += 1
+        if values[root] >= values[child]:
+            return
+        values[root], values[child] = values[child], values[root]
+        root = child
+
+
+@kernel
+def heapsort(values, m):
+    """Sort ``values[:m]`` in place, ascending (O(m log m), no allocation)."""
+    for start in range(m // 2 - 1, -1, -1):
+        _sift_down(values, start, m)
+    for end in range(m - 1, 0, -1):
+        values[0], values[end] = values[end], values[0]
+        _sift_down(values, 0, end)
+
+
+@kernel
+def _bin_of(h, lo, scale, last):
+    return min(last, int((h - lo) * scale))
+
+
+@kernel
+def select_quantiles(values, m, lo, hi, quantiles, bins, out):
+    """The ``quantiles`` of ``values[:m]`` (all in ``[lo, hi]``) into ``out``: exact, interpolated
+    linearly between order statistics (NumPy's default ``method="linear"``).
+
+    A histogram of ``bins.shape[0]`` equal bins over ``[lo, hi]`` finds the bins that hold
+    the order statistics needed; only those bins' values are gathered (to the front of
+    ``values``, which is reordered) and sorted, so a sample costs a few passes over the
+    lawn instead of a sort of it.
+    """
+    n_q = quantiles.shape[0]
+    if n_q == 0 or m == 0:
+        return
+    if hi <= lo:
+        for i in range(n_q):
+            out[i] = lo
+        return
+    n_bins = bins.shape[0]
+    last = n_bins - 1
+    scale = n_bins / (hi - lo)
+    for b in range(n_bins):
+        bins[b] = 0
+    for i in range(m):
+        bins[_bin_of(values[i], lo, scale, last)] += 1
+    # flag the bins that hold the order statistics k and k + 1 of every quantile (bins[b] < 0)
+    for i in range(n_q):
+        k = int(math.floor(quantiles[i] * (m - 1)))
+        for rank in (k, min(k + 1, m - 1)):
+            seen = 0
+            for b in range(n_bins):
+                count = bins[b] if bins[b] >= 0 else -bins[b] - 1
+                if rank < seen + count:
+                    if bins[b] >= 0:
+                        bins[b] = -bins[b] - 1
+                    break
+                seen += count
+    gathered = 0
+    for i in range(m):
+        if bins[_bin_of(values[i], lo, scale, last)] < 0:
+            values[gathered], values[i] = values[i], values[gathered]
+            gathered += 1
+    heapsort(values, gathered)
+    for i in range(n_q):
+        position = quantiles[i] * (m - 1)
+        k = int(math.floor(position))
+        a = _order_statistic(values, bins, k)
+        b = _order_statistic(values, bins, min(k + 1, m - 1))
+        out[i] = a + (b - a) * (position - k)
+
+
+@kernel
+def _order_statistic(values, bins, rank):
+    """The ``rank``-th smallest value, from the flagged bins gathered and sorted at the front of ``values``."""
+    seen = 0  # values in all bins before b
+    gathered = 0  # values of flagged bins before b
+    for b in range(bins.shape[0]):
+        flagged = bins[b] < 0
+        count = -bins[b] - 1 if flagged else bins[b]
+        if rank < seen + count:
+            return values[gathered + rank - seen]
+        seen += count
+        if flagged:
+            gathered += count
+    return math.nan
+
+
+@kernel
+def take_sample(lawn, n, cut_map, sward, k):
+    """Sample ``k`` of the lawn at ``sward.sample_t[k]``: mean, maximum, fractions above the
+    thresholds, quantiles and (if ``snap[k] >= 0``) the height map."""
+    growth = sward.growth
+    h_max = growth.h_max
+    g_ts = growth_to(growth, sward.sample_t[k])
+    key = sward.key
+    rows, cols = key.shape
+    thresholds = sward.thresholds
+    n_thr = thresholds.shape[0]
+    keep = sward.quantiles.shape[0] > 0
+    snap = sward.snap[k]
+    above = sward.above
+    scratch = sward.scratch
+    for j in range(n_thr):
+        above[k, j] = 0.0
+    total = 0.0
+    top = -math.inf
+    low = math.inf
+    m = 0
+    for py in range(rows):
+        for px in range(cols):
+            key_p = key[py, px]
+            if key_p != key_p:  # NaN: not lawn
+                if snap >= 0:
+                    sward.maps[snap, py, px] = math.nan
+                continue
+            h = min(h_max, g_ts - key_p)
+            total += h
+            top = max(top, h)
+            low = min(low, h)
+            for j in range(n_thr):
+                if h > thresholds[j]:
+                    above[k, j] += 1.0
+            if keep:
+                scratch[m] = h
+            if snap >= 0:
+                sward.maps[snap, py, px] = h
+            m += 1
+    if m == 0:
+        return
+    sward.mean[k] = total / m
+    sward.top[k] = top
+    for j in range(n_thr):
+        above[k, j] /= m
+    if keep:
+        select_quantiles(scratch, m, low, top, sward.quantiles, sward.bins, sward.quant[k])
+
+
+@kernel
+def flush_samples(lawn, n, cut_map, sward, t):
+    """Take every sample due strictly before ``t`` [s]: the cuts recorded so far are all it sees."""
+    k = sward.next[0]
+    while k < sward.sample_t.shape[0] and sward.sample_t[k] < t:
+        take_sample(lawn, n, cut_map, sward, k)
+        k += 1
+        sward.next[0] = k
+
+
+@kernel
+def close_sward(lawn, n, cut_map, sward, t_end):
+    """The end of a run at ``t_end`` [s]: the samples not taken yet (all at or before ``t_end``), and
+    every lawn pixel's height since its last cut added to ``area`` and ``peak``."""
+    if sward.last.shape[0] == 0:
+        return
+    k = sward.next[0]
+    while k < sward.sample_t.shape[0]:
+        take_sample(lawn, n, cut_map, sward, k)
+        k += 1
+        sward.next[0] = k
+    if t_end < sward.window:
+        return
+    rows, cols = cut_map.shape
+    for py in range(rows):
+        for px in range(cols):
+            if lawn[py // n, px // n]:
+                record_cut(sward, px, py, base_height(sward.growth, cut_map[py, px]), t_end)
+
+
+@njit(cache=True)
+def empty_sward():
+    """A :data:`lawnsim._kernels.records.Sward` that records nothing, built inside a kernel (the
+    same types as :data:`lawnsim._kernels.records.NO_SWARD`)."""
+    none1 = np.empty(0, dtype=np.float64)
+    none2 = np.empty((0, 0), dtype=np.float64)
+    return Sward(Growth(none1, none1, 0.0, 0.0, 0.0), none2, none2, 0.0, none2, none2, none1, none1, none1,
+                 np.empty(0, dtype=np.int64), none1, none1, none2, none2, np.empty((0, 0, 0), dtype=np.float64),
+                 none1, np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64))
