@@ -222,6 +222,8 @@ def take_sample(lawn, n, cut_map, sward, k):
     scratch = sward.scratch
     for j in range(n_thr):
         above[k, j] = 0.0
+    first = thresholds[0] if n_thr > 0 else math.inf
+    over_first = 0  # pixels above the first threshold, counted in a register (the common case: one threshold)
     total = 0.0
     top = -math.inf
     low = math.inf
@@ -237,7 +239,8 @@ def take_sample(lawn, n, cut_map, sward, k):
             total += h
             top = max(top, h)
             low = min(low, h)
-            for j in range(n_thr):
+            over_first += 1 if h > first else 0
+            for j in range(1, n_thr):
                 if h > thresholds[j]:
                     above[k, j] += 1.0
             if keep:
@@ -249,6 +252,8 @@ def take_sample(lawn, n, cut_map, sward, k):
         return
     sward.mean[k] = total / m
     sward.top[k] = top
+    if n_thr > 0:
+        above[k, 0] = over_first
     for j in range(n_thr):
         above[k, j] /= m
     if keep:

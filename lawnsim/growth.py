@@ -1,0 +1,817 @@
+"""Grass growth under a mowing schedule: the lawn's height over weeks, and the workload that keeps it short.
+
+Every lawn pixel's grass grows at ``g`` [mm/day] from the cutting height ``h_cut``, capped at
+``h_max``; wherever the cutting disc passes (every pass, not only the first) the pixel is
+cut back to ``h_cut``. The mower mows only inside a daily window (:class:`Schedule`: start
+time, hours a day, days of the week), runs its battery cycle inside it, and outside it
+drives home and parks at the station while the grass grows. Heights are computed exactly
+from each pixel's last-cut time, never stepped (``docs/model.md``, "Grass growth").
+
+- :func:`grow` — runs in parallel; a :class:`GrowthResult` with a tidy table of the height
+  distribution at each sample time (mean, maximum, quantiles, the share of the lawn above
+  given heights) and per-pixel maps of the mean and maximum height over a window.
+- :func:`steady_state` — per run, the share of the lawn within the one-third rule after a
+  burn-in: its mean, its daily low averaged over the days, its worst.
+- :func:`hours_for_share` — per run, the least hours a day for which a chosen share of the
+  lawn stays within the one-third rule (bisection over hours a day); :func:`hours_summary`.
+- :func:`growth_potential` — PACE Turf's growth potential, for a seasonal rate from daily
+  mean temperatures (:class:`Grass`).
+
+Figures and their sources (``docs/sources.md`` section 3):
+
+- :data:`DEFAULT_GROWTH_MM_PER_DAY` = 5.3 mm/day: University of Nebraska TurfiNfo's
+  recommended growth rate for a lawn of tall fescue, 1.5 in/week (a goal, not a measured
+  peak), taken here as a busy-season rate.
+- The one-third rule (Cornell Cooperative Extension): never remove more than a third of the
+  blade, so a lawn cut to ``h_cut`` should be cut again before it is ``1.5 * h_cut`` tall.
+- :data:`DEFAULT_CUTTING_HEIGHT_MM` = 30 mm: robotic-mower practice is 30-40 mm (Robomow);
+  Gardena's SILENO city cuts 20-50 mm.
+- :data:`DEFAULT_MAX_HEIGHT_MM` = 150 mm: an **assumption** (no published maximum uncut
+  height was found); it only has to exceed what a mowed lawn reaches.
+- PACE Turf's cool-season growth potential ``GP = exp(-0.5 ((T - 20 °C) / 5.5 °C)^2)`` of
+  the daily mean temperature ``T`` (Gelernter and Stowell; M. Woods, Asian Turfgrass Center).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from ._kernels import records
+from ._kernels.growth import DAY
+from ._kernels.paths import path_buffer_size
+from ._kernels.records import Ground, Growth
+from ._kernels.weeks import GrowthOut, GrowthSpec, batch_grow
+from .battery import Battery, home_tree
+from .coverage import lawn_pixels
+from .defaults import DEFAULT_CUTTING_WIDTH, DEFAULT_N, MAX_REDRAWS, MOWER_SPEED
+from .inputs import (
+    call_kernel, check_memory, check_parameters, machine_record, motion_record, plan_record, trapped_error,
+)
+from .maps import GroundMap
+from .mower import mower_settings
+from .seeds import run_seeds
+
+__all__ = [
+    "DAY_S", "DEFAULT_CUTTING_HEIGHT_MM", "DEFAULT_GROWTH_MM_PER_DAY", "DEFAULT_MAX_HEIGHT_MM", "WEEKDAYS",
+    "Grass", "GrowthResult", "Schedule", "grow", "growth_potential", "hours_for_share", "hours_summary",
+    "steady_state",
+]
+
+DAY_S = DAY  # [s]
+WEEK_S = 7 * DAY_S
+DEFAULT_GROWTH_MM_PER_DAY = 5.3  # UNL TurfiNfo's goal rate, 1.5 in/week (docs/sources.md 3.1)
+DEFAULT_CUTTING_HEIGHT_MM = 30.0  # robotic-mower practice 30-40 mm (docs/sources.md 3.3)
+DEFAULT_MAX_HEIGHT_MM = 150.0  # an assumption: no published maximum uncut height (docs/sources.md 3.4)
+ONE_THIRD = 1.5  # the one-third rule: cut again before the grass is 1.5 x the cutting height
+COOL_SEASON_OPTIMUM_C = 20.0  # PACE Turf, cool-season (C3) grasses (docs/sources.md 3.5)
+COOL_SEASON_SPREAD_C = 5.5
+WEEKDAYS = ("mon", "tue", "wed", "thu", "fri", "sat", "sun")
+MAX_SAMPLES = 1_000_000  # sample times of one run
+DEFAULT_QUANTILES = (0.5, 0.9, 0.95, 0.99)
+
+
+def growth_potential(temperature_c, optimum_c: float = COOL_SEASON_OPTIMUM_C, spread_c: float = COOL_SEASON_SPREAD_C):
+    """PACE Turf's growth potential of a daily mean temperature: ``exp(-0.5 ((T - optimum) / spread)^2)``.
+
+    Parameters
+    ----------
+    temperature_c : float or array_like
+        Daily mean air temperature [°C].
+    optimum_c, spread_c : float
+        The optimum and the spread [°C]: 20 and 5.5 for cool-season grasses (the default),
+        31 and 7 for warm-season ones (``docs/sources.md`` 3.5).
+
+    Returns
+    -------
+    float or ndarray
+        The growth potential in (0, 1], 1 at the optimum.
+    """
+    t = np.asarray(temperature_c, dtype=float)
+    gp = np.exp(-0.5 * ((t - optimum_c) / spread_c) ** 2)
+    return float(gp) if gp.ndim == 0 else gp
+
+
+@dataclass(frozen=True)
+class Grass:
+    """How the grass grows.
+
+    Parameters
+    ----------
+    growth_mm_per_day : float
+        Growth rate [mm/day], >= 0; with ``temperatures_c`` the rate at the optimum
+        temperature, ``g_max``. Default :data:`DEFAULT_GROWTH_MM_PER_DAY`.
+    cutting_height_mm : float
+        The mower's cutting height ``h_cut`` [mm], > 0.
+    max_height_mm : float
+        The cap ``h_max`` [mm] on the height, > ``h_cut`` (an assumption: see the module).
+    start_height_mm : float or None
+        Height of the whole lawn at ``t = 0`` [mm], in ``[h_cut, h_max]``; ``None``: ``h_cut``
+        (the lawn was just cut).
+    temperatures_c : sequence of float or None
+        Daily mean temperatures [°C], day 0 (from ``t = 0``) first: the rate on day ``d`` is
+        ``g_max * growth_potential(T[d])``, constant within the day. It must cover every day
+        of a run. ``None``: the constant rate ``growth_mm_per_day``.
+    optimum_c, spread_c : float
+        Parameters of :func:`growth_potential` [°C].
+    """
+
+    growth_mm_per_day: float = DEFAULT_GROWTH_MM_PER_DAY
+    cutting_height_mm: float = DEFAULT_CUTTING_HEIGHT_MM
+    max_height_mm: float = DEFAULT_MAX_HEIGHT_MM
+    start_height_mm: float | None = None
+    temperatures_c: tuple | None = None
+    optimum_c: float = COOL_SEASON_OPTIMUM_C
+    spread_c: float = COOL_SEASON_SPREAD_C
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "growth_mm_per_day", _number("growth_mm_per_day", self.growth_mm_per_day, low=0.0))
+        set_(self, "cutting_height_mm", _number("cutting_height_mm", self.cutting_height_mm, low=0.0, strict=True))
+        cut = self.cutting_height_mm
+        set_(self, "max_height_mm", _number("max_height_mm", self.max_height_mm, low=cut, strict=True))
+        if self.start_height_mm is not None:
+            start = _number("start_height_mm", self.start_height_mm, low=cut)
+            if start > self.max_height_mm:
+                raise ValueError(f"start_height_mm must be <= max_height_mm = {self.max_height_mm:g}, got {start:g}")
+            set_(self, "start_height_mm", start)
+        set_(self, "optimum_c", _number("optimum_c", self.optimum_c))
+        set_(self, "spread_c", _number("spread_c", self.spread_c, low=0.0, strict=True))
+        if self.temperatures_c is not None:
+            try:
+                temps = np.asarray(self.temperatures_c, dtype=float)
+            except (TypeError, ValueError):
+                raise TypeError("temperatures_c must be a sequence of numbers (daily means, °C)") from None
+            if temps.ndim != 1 or temps.size == 0:
+                raise ValueError(f"temperatures_c must be a non-empty 1-D sequence, got shape {temps.shape}")
+            bad = np.flatnonzero(~np.isfinite(temps))
+            if bad.size:
+                raise ValueError(f"temperatures_c[{bad[0]}] is not a finite number: {temps[bad[0]]}")
+            set_(self, "temperatures_c", tuple(float(t) for t in temps))
+
+    @property
+    def start_height(self) -> float:
+        """Height of the lawn at ``t = 0`` [mm]."""
+        return self.cutting_height_mm if self.start_height_mm is None else self.start_height_mm
+
+    @property
+    def one_third_height_mm(self) -> float:
+        """The height [mm] above which a cut removes more than a third of the blade: ``1.5 * h_cut``."""
+        return ONE_THIRD * self.cutting_height_mm
+
+    def daily_rates(self, days: int) -> np.ndarray:
+        """The growth rate [mm/day] of each of the first ``days`` days.
+
+        Raises
+        ------
+        ValueError
+            If ``temperatures_c`` covers fewer days.
+        """
+        if self.temperatures_c is None:
+            return np.full(max(days, 1), self.growth_mm_per_day)
+        temps = np.asarray(self.temperatures_c)
+        if temps.size < days:
+            raise ValueError(f"temperatures_c covers {temps.size} days; the run lasts {days} (one mean a day)")
+        return self.growth_mm_per_day * growth_potential(temps[:max(days, 1)], self.optimum_c, self.spread_c)
+
+    def record(self, days: int) -> Growth:
+        """The kernels' :data:`lawnsim._kernels.records.Growth` for a run of ``days`` days (rates in mm/s)."""
+        rate = np.ascontiguousarray(self.daily_rates(days) / DAY_S, dtype=np.float64)
+        rise = np.concatenate([[0.0], np.cumsum(rate[:-1] * DAY_S)])
+        return Growth(rate, rise, self.cutting_height_mm, self.max_height_mm, self.start_height)
+
+    def columns(self) -> dict:
+        """The table columns that describe the grass."""
+        return {
+            "growth_mm_per_day": self.growth_mm_per_day,
+            "seasonal": self.temperatures_c is not None,
+            "cutting_height_mm": self.cutting_height_mm,
+            "max_height_mm": self.max_height_mm,
+            "start_height_mm": self.start_height,
+        }
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """The mower's timer: one mowing window a day on chosen days of the week.
+
+    Parameters
+    ----------
+    hours_per_day : float
+        Length of the daily window [h], in (0, 24]: the mower's operating hours (mowing,
+        driving home and charging inside the window). When it closes the mower drives
+        home and parks at the station until the next window.
+    start_hour : float
+        When the window opens [h after midnight], in [0, 24). A window may run past
+        midnight.
+    days : str or sequence
+        The days with a window: weekday names or numbers (0 = ``"mon"``; day 0 of a run,
+        from ``t = 0`` = midnight, is a Monday), ranges such as ``"mon-fri"``, or
+        ``"all"`` (the default).
+    """
+
+    hours_per_day: float
+    start_hour: float = 9.0
+    days: tuple = field(default=tuple(range(7)))
+
+    def __post_init__(self):
+        hours = _number("hours_per_day", self.hours_per_day, low=0.0, strict=True)
+        if hours > 24:
+            raise ValueError(f"hours_per_day must be <= 24, got {hours:g}")
+        start = _number("start_hour", self.start_hour, low=0.0)
+        if start >= 24:
+            raise ValueError(f"start_hour must be < 24, got {start:g}")
+        object.__setattr__(self, "hours_per_day", hours)
+        object.__setattr__(self, "start_hour", start)
+        object.__setattr__(self, "days", parse_days(self.days))
+
+    @property
+    def days_mask(self) -> int:
+        """The days as a bit mask: bit ``k`` for weekday ``k``."""
+        return sum(1 << d for d in self.days)
+
+    @property
+    def days_label(self) -> str:
+        """``"mon-sun"``, ``"mon-fri"``, ``"mon,wed,fri"``."""
+        return days_label(self.days)
+
+    def record(self) -> records.Schedule:
+        """The kernels' :data:`lawnsim._kernels.records.Schedule`."""
+        return records.Schedule(True, 3600.0 * self.start_hour, 3600.0 * self.hours_per_day, self.days_mask)
+
+    def columns(self) -> dict:
+        """The table columns that describe the schedule."""
+        return {"hours_per_day": self.hours_per_day, "start_hour": self.start_hour, "days": self.days_label}
+
+
+def parse_days(days) -> tuple:
+    """Weekdays from ``"mon-fri"``, ``"mon,wed,fri"``, ``"all"``, or a sequence of names or numbers 0-6.
+
+    Returns
+    -------
+    tuple of int
+        Sorted weekday numbers (0 = Monday).
+
+    Raises
+    ------
+    ValueError
+        For a name or number that is not a weekday, naming it.
+    """
+    if isinstance(days, str):
+        text = days.strip().lower()
+        if text in ("all", "every", "daily"):
+            return tuple(range(7))
+        if not text:
+            raise ValueError("days is empty; give weekdays such as mon-fri or all")
+        items = []
+        for part in text.split(","):
+            part = part.strip()
+            ends = [p.strip() for p in part.split("-")]
+            if len(ends) == 2:
+                a, b = (_weekday(e) for e in ends)
+                items.extend(range(a, b + 1) if a <= b else [*range(a, 7), *range(0, b + 1)])
+            elif len(ends) == 1:
+                items.append(_weekday(ends[0]))
+            else:
+                raise ValueError(f"days: cannot read {part!r}; use e.g. mon-fri or mon,wed,fri")
+        return tuple(sorted(set(items)))
+    try:
+        items = list(days)
+    except TypeError:
+        raise TypeError(f"days must be a string such as 'mon-fri' or a sequence of weekdays, got {days!r}") from None
+    return tuple(sorted({_weekday(d) for d in items}))
+
+
+def _weekday(item) -> int:
+    if isinstance(item, str):
+        key = item.strip().lower()[:3]
+        if key in WEEKDAYS and len(item.strip()) >= 3:
+            return WEEKDAYS.index(key)
+        if re.fullmatch(r"[0-6]", item.strip()):
+            return int(item)
+        raise ValueError(f"days: {item!r} is not a weekday (mon, tue, ..., sun or 0-6)")
+    if isinstance(item, bool) or not isinstance(item, numbers.Integral) or not 0 <= item <= 6:
+        raise ValueError(f"days: {item!r} is not a weekday (mon, tue, ..., sun or 0-6)")
+    return int(item)
+
+
+def days_label(days) -> str:
+    """A short label of sorted weekday numbers: ``"mon-sun"``, ``"mon-fri"``, ``"mon,wed,fri"``, ``"none"``."""
+    days = sorted(days)
+    if not days:
+        return "none"
+    runs, start, prev = [], days[0], days[0]
+    for d in [*days[1:], None]:
+        if d is not None and d == prev + 1:
+            prev = d
+            continue
+        runs.append(WEEKDAYS[start] if start == prev else f"{WEEKDAYS[start]}-{WEEKDAYS[prev]}")
+        if d is not None:
+            start = prev = d
+    return ",".join(runs)
+
+
+def _number(name, value, low=None, strict=False) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value}")
+    if low is not None and (value < low or (strict and value == low)):
+        raise ValueError(f"{name} must be {'>' if strict else '>='} {low:g}, got {value:g}")
+    return value
+
+
+# -- runs ---------------------------------------------------------------------------------------
+
+
+@dataclass
+class GrowthResult:
+    """The outcome of :func:`grow`.
+
+    Attributes
+    ----------
+    samples : pandas.DataFrame
+        One row per (run, sample time), sorted by ``run`` then ``time_s``: the columns that
+        describe the map, mower, schedule and grass, then ``run``, ``seed``, ``time_s``,
+        ``day`` (``floor(time_s / 86400)``), ``hour`` (of the day), ``mean_mm``,
+        ``max_mm``, one ``q<percent>_mm`` per quantile, one ``above_<h>mm`` per threshold
+        height (the fraction of the lawn taller than ``h``), and ``within_one_third`` (the
+        fraction of the lawn at most ``1.5 * h_cut`` tall). ``attrs`` holds
+        ``master_seed``, ``lawn_pixels``, ``window_start_s``.
+    mean_height_mm, max_height_mm : ndarray, shape (runs, rows*n, cols*n)
+        Per pixel, the time-averaged and the largest height [mm] over
+        ``[window_start_s, duration_s]`` (NaN off the lawn); row 0 is the bottom of the map.
+    frame_times_s : ndarray, shape (M,)
+        Times [s] of the kept height maps.
+    frames_mm : ndarray, shape (runs, M, rows*n, cols*n)
+        The height map [mm] at each of ``frame_times_s`` (NaN off the lawn).
+    events : list of ndarray
+        Per run, ``(time [s], phase)`` at every change of phase (``lawnsim._kernels.records.PHASE_NAMES``).
+    ground, grass, schedule, n, duration_s, window_start_s, seeds
+        What was run.
+    """
+
+    samples: pd.DataFrame
+    mean_height_mm: np.ndarray
+    max_height_mm: np.ndarray
+    frame_times_s: np.ndarray
+    frames_mm: np.ndarray
+    events: list
+    ground: GroundMap
+    grass: Grass
+    schedule: Schedule
+    n: int
+    duration_s: float
+    window_start_s: float
+    seeds: np.ndarray
+
+    def timeline(self, run: int = 0) -> pd.DataFrame:
+        """Run ``run``'s phases (mowing, driving home, charging, parked): ``phase, start_s, end_s, duration_s``."""
+        events = self.events[run]
+        starts = events[:, 0]
+        ends = np.append(starts[1:], self.duration_s)
+        return pd.DataFrame({"phase": [records.PHASE_NAMES[int(p)] for p in events[:, 1]], "start_s": starts,
+                             "end_s": ends, "duration_s": ends - starts})
+
+    def pixel_table(self) -> pd.DataFrame:
+        """The per-pixel maps as a tidy table: one row per (run, lawn pixel) with ``run, seed, x_m, y_m``
+        (the pixel's centre), ``mean_height_mm`` and ``max_height_mm`` over the window."""
+        side = 1.0 / self.n  # pixel side [m]
+        lawn = lawn_pixels(self.ground, self.n)
+        py, px = np.nonzero(lawn)
+        runs = len(self.seeds)
+        return pd.DataFrame({
+            "map": self.ground.name,
+            "run": np.repeat(np.arange(runs), len(px)),
+            "seed": np.repeat(self.seeds.astype(np.int64), len(px)),
+            "x_m": np.tile((px + 0.5) * side, runs),
+            "y_m": np.tile((py + 0.5) * side, runs),
+            "mean_height_mm": self.mean_height_mm[:, py, px].ravel(),
+            "max_height_mm": self.max_height_mm[:, py, px].ravel(),
+        })
+
+
+def grow(
+    ground: GroundMap,
+    duration_s: float,
+    *,
+    schedule: Schedule,
+    grass: Grass = Grass(),
+    runs: int = 1,
+    seed: int | None = None,
+    n: int = DEFAULT_N,
+    v: float = MOWER_SPEED,
+    strategy: str = "random",
+    cutting_width: float = DEFAULT_CUTTING_WIDTH,
+    battery: Battery | bool | None = True,
+    sample_every_s: float = 3600.0,
+    thresholds_mm=(),
+    quantiles=DEFAULT_QUANTILES,
+    window_start_s: float = 0.0,
+    frame_times_s=(),
+    progress: bool = True,
+    max_redraws: int = MAX_REDRAWS,
+    _hours=None,
+) -> GrowthResult:
+    """Simulate ``runs`` independent runs of grass growth and mowing, in parallel.
+
+    The mower is the realistic one (``docs/model.md``): the disc cutter, exact motion,
+    by default the default battery; it mows only inside the ``schedule``'s windows. The
+    run starts at midnight (``t = 0``, day 0 a Monday) with the mower parked at the
+    station and the whole lawn ``grass.start_height`` tall.
+
+    Parameters
+    ----------
+    ground : GroundMap
+        The map.
+    duration_s : float
+        Simulated time of every run [s] (``7 * 86400 * weeks``).
+    schedule : Schedule
+        The mowing timer.
+    grass : Grass
+        The growth model.
+    runs, seed
+        Number of runs and master seed (run ``i`` has seed ``lawnsim.run_seeds(seed, runs)[1][i]``).
+    n, v, strategy, cutting_width, battery, max_redraws
+        As in :func:`lawnsim.simulate` (the strategy must have an exact form).
+    sample_every_s : float
+        Interval [s] of the height samples: at ``0, every, 2 every, ...`` and at the end.
+        A sample sees exactly the cuts made up to its time; where the samples fall changes
+        neither the mower's path nor any cut.
+    thresholds_mm : sequence of float
+        Heights [mm] whose ``above_<h>mm`` column gives the fraction of the lawn taller
+        than them (``1.5 * h_cut`` is always reported, as ``within_one_third``).
+    quantiles : sequence of float
+        Quantiles of the lawn's height at each sample (``q50_mm``, ...), exact (the sorted
+        heights of the lawn pixels, interpolated as NumPy's default).
+    window_start_s : float
+        Start [s] of the window ``[window_start_s, duration_s]`` of the per-pixel maps (a
+        burn-in before it).
+    frame_times_s : sequence of float
+        Times [s] at which whole height maps are kept (for :func:`lawnsim.growth_plots.animate_heights`).
+    progress : bool
+        Show a progress bar (tqdm) when the runs take more than a couple of seconds.
+
+    Returns
+    -------
+    GrowthResult
+
+    Raises
+    ------
+    TypeError, ValueError
+        For parameters out of range, naming them.
+    MemoryLimitError
+        If the tables and maps would not fit in memory.
+    TrappedError
+        If a run's mower is trapped.
+    """
+    if not isinstance(schedule, Schedule):
+        raise TypeError(f"schedule must be a lawnsim.growth.Schedule, got {type(schedule).__name__}")
+    if not isinstance(grass, Grass):
+        raise TypeError(f"grass must be a lawnsim.growth.Grass, got {type(grass).__name__}")
+    params = check_parameters(ground, duration_s, None, n, v)
+    duration_s = params.duration_s
+    if duration_s <= 0:
+        raise ValueError(f"duration_s must be > 0, got {duration_s:g}")
+    model = mower_settings("disc", cutting_width, battery, strategy, None)
+    master, seeds = run_seeds(seed, runs)
+    runs = len(seeds)
+    days = int(math.ceil(duration_s / DAY_S))
+    growth = grass.record(days)
+    sample_every_s = _number("sample_every_s", sample_every_s, low=0.0, strict=True)
+    if duration_s / sample_every_s > MAX_SAMPLES:
+        raise ValueError(f"sample_every_s = {sample_every_s:g} s gives {duration_s / sample_every_s:.3g} samples; "
+                         f"the limit is {MAX_SAMPLES:,}")
+    sample_t = np.arange(int(math.floor(duration_s / sample_every_s)) + 1) * sample_every_s
+    if sample_t[-1] < duration_s:
+        sample_t = np.append(sample_t, duration_s)
+    frames = _times("frame_times_s", frame_times_s, duration_s)
+    all_t = np.union1d(sample_t, frames)
+    snap = np.full(len(all_t), -1, dtype=np.int64)
+    snap[np.searchsorted(all_t, frames)] = np.arange(len(frames))
+    one_third = grass.one_third_height_mm
+    extra = sorted({_number("thresholds_mm", h, low=0.0) for h in np.atleast_1d(np.asarray(thresholds_mm, float))})
+    thresholds = np.array([one_third, *[h for h in extra if h != one_third]], dtype=np.float64)
+    quantiles = np.array(sorted({_number("quantiles", q, low=0.0) for q in np.atleast_1d(quantiles)}), dtype=float)
+    if quantiles.size and quantiles[-1] > 1:
+        raise ValueError(f"quantiles must lie in [0, 1], got {quantiles[-1]:g}")
+    window_start_s = _number("window_start_s", window_start_s, low=0.0)
+    if window_start_s >= duration_s:
+        raise ValueError(f"window_start_s must be < duration_s = {duration_s:g}, got {window_start_s:g}")
+    hours = np.full(runs, schedule.hours_per_day) if _hours is None else np.asarray(_hours, dtype=float)
+
+    rows, cols = ground.shape
+    k = params.pixels_per_cell
+    pixel_shape = (rows * k, cols * k)
+    pixels = pixel_shape[0] * pixel_shape[1]
+    S, K, Q, M = len(all_t), len(thresholds), len(quantiles), len(frames)
+    event_rows = days * 64 + 16
+    check_memory(
+        {"the samples": 8 * runs * S * (2 + K + Q), "the per-pixel maps": 8 * runs * pixels * 2,
+         "the height frames": 8 * runs * M * pixels, "the events": 16 * runs * event_rows,
+         "the runs' own maps": 8 * 3 * pixels * min(runs, _threads()) + 16 * path_buffer_size(rows, cols)},
+        "use fewer runs, a longer sample_every_s, fewer frame_times_s or a smaller n",
+    )
+    c = ground.cell_size
+    grounds = Ground(ground.free, ground.free, c, ground.start[0] / c, ground.start[1] / c, home_tree(ground))
+    motion = motion_record(ground, params, _check_redraws(max_redraws))
+    machine = machine_record(ground, params, model)
+    plan = plan_record(ground, params, model)
+    spec = GrowthSpec(window_start_s, all_t, thresholds, quantiles, snap)
+    timer = schedule.record()
+    while True:
+        out = GrowthOut(
+            np.zeros((runs, S)), np.zeros((runs, S)), np.zeros((runs, S, K)), np.zeros((runs, S, Q)),
+            np.zeros((runs, *pixel_shape)), np.zeros((runs, *pixel_shape)), np.zeros((runs, M, *pixel_shape)),
+            np.zeros((runs, event_rows, 2)), np.zeros((runs, 3), dtype=np.int64), np.zeros(runs, dtype=np.int64),
+            np.zeros((runs, 2)), np.zeros(runs, dtype=np.int64), np.zeros(1, dtype=np.uint8),
+        )
+        _run_batch(grounds, motion, machine, plan, timer, 3600.0 * hours, seeds, growth, spec, out, progress,
+                   desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
+        if np.any(out.status == records.EVENTS_FULL):
+            event_rows = int(out.counter[:, records.N_EVENTS].max())
+            continue
+        break
+    _raise_for_status(out, ground, seeds, max_redraws)
+
+    lawn = lawn_pixels(ground, params.n)
+    span = duration_s - window_start_s
+    mean_map = np.where(lawn, out.area / span, np.nan)
+    max_map = np.where(lawn, out.peak, np.nan)
+    frames_mm = out.maps
+    is_sample = np.isin(all_t, sample_t)
+    table = _samples_table(ground, model, params, schedule, grass, hours, seeds, all_t, is_sample, out, thresholds,
+                           quantiles)
+    table.attrs.update(master_seed=master, lawn_pixels=int(lawn.sum()), window_start_s=window_start_s)
+    events = [out.events[r, : out.counter[r, records.N_EVENTS]].copy() for r in range(runs)]
+    return GrowthResult(table, mean_map, max_map, frames, frames_mm, events, ground, grass, schedule, params.n,
+                        duration_s, window_start_s, seeds)
+
+
+def _check_redraws(max_redraws) -> int:
+    from .inputs import check_max_redraws
+
+    return check_max_redraws(max_redraws)
+
+
+def _times(name, values, duration_s) -> np.ndarray:
+    times = np.unique(np.atleast_1d(np.asarray(values, dtype=float)))
+    bad = times[~((times >= 0) & (times <= duration_s))]
+    if bad.size:
+        raise ValueError(f"{name} must lie in [0, duration_s = {duration_s:g}] s, got {bad[0]:g}")
+    return times
+
+
+def _threads() -> int:
+    import numba
+
+    return numba.get_num_threads()
+
+
+def _run_batch(grounds, motion, machine, plan, timer, lengths, seeds, growth, spec, out, progress, desc):
+    """One call of the parallel kernel, with a progress bar fed by the samples the runs have taken."""
+    from tqdm.auto import tqdm
+
+    total = len(seeds) * len(spec.sample_t)
+    with tqdm(total=total, desc=desc, unit="sample", delay=2.0, leave=False, disable=not progress) as bar:
+        def poll():
+            bar.update(int(out.progress.sum()) - bar.n)
+
+        call_kernel(batch_grow, grounds, motion, machine, plan, timer, np.ascontiguousarray(lengths, dtype=float),
+                    seeds, growth, spec, out, stop=out.stop, poll=poll if progress else None)
+        poll()
+
+
+def _raise_for_status(out, ground, seeds, max_redraws):
+    trapped = np.flatnonzero(out.status == records.TRAPPED)
+    if trapped.size:
+        r = trapped[0]
+        raise trapped_error(ground, out.final[r] * ground.cell_size, 0.0, max_redraws, seed=int(seeds[r]))
+    if np.any(out.status == records.TOO_MANY_MOVES):
+        raise ValueError("a run made more than 2**31 straight moves: use a shorter duration")
+    if np.any(out.status == records.INTERRUPTED):  # pragma: no cover - only after Ctrl-C, which raises first
+        raise KeyboardInterrupt
+
+
+def _samples_table(ground, model, params, schedule, grass, hours, seeds, all_t, is_sample, out, thresholds, quantiles):
+    runs = len(seeds)
+    times = all_t[is_sample]
+    S = len(times)
+    columns = {
+        "map": ground.name,
+        "strategy": model.strategy.name,
+        "cutting_model": model.cutting_model,
+        "cutting_width": model.cutting_width,
+        "battery_run_min": np.nan if model.battery is None else model.battery.run_min,
+        "battery_charge_min": np.nan if model.battery is None else model.battery.charge_min,
+        "n": params.n,
+        "v": params.v,
+        "duration_s": params.duration_s,
+        **schedule.columns(),
+        "hours_per_day": np.repeat(hours, S),
+        **grass.columns(),
+        "run": np.repeat(np.arange(runs), S),
+        "seed": np.repeat(seeds.astype(np.int64), S),
+        "time_s": np.tile(times, runs),
+        "day": np.tile(np.floor(times / DAY_S).astype(np.int64), runs),
+        "hour": np.tile((times % DAY_S) / 3600.0, runs),
+        "mean_mm": out.mean[:, is_sample].ravel(),
+        "max_mm": out.top[:, is_sample].ravel(),
+    }
+    for i, q in enumerate(quantiles):
+        columns[f"q{100 * q:g}_mm"] = out.quant[:, is_sample, i].ravel()
+    for j, h in enumerate(thresholds[1:], start=1):
+        columns[f"above_{h:g}mm"] = out.above[:, is_sample, j].ravel()
+    columns["within_one_third"] = 1.0 - out.above[:, is_sample, 0].ravel()
+    return pd.DataFrame(columns)
+
+
+# -- the steady state and the workload ------------------------------------------------------------
+
+
+def steady_state(samples: pd.DataFrame, burn_in_s: float) -> pd.DataFrame:
+    """The share of the lawn within the one-third rule in steady state, per run.
+
+    Parameters
+    ----------
+    samples : pandas.DataFrame
+        :attr:`GrowthResult.samples`.
+    burn_in_s : float
+        Samples before this time [s] are left out; it should be a whole number of days.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per run: ``run``, ``seed``, ``hours_per_day``, ``days`` (whole days after
+        the burn-in), ``within_mean`` (the time average of ``within_one_third``),
+        ``within_daily_low`` (each day's lowest sample, averaged over the days),
+        ``within_worst`` (the lowest sample), ``mean_mm`` (the lawn's mean height, time
+        averaged) and ``max_mm`` (the tallest pixel at any sample).
+    """
+    end = samples["duration_s"].iloc[0]
+    first_day = math.ceil(burn_in_s / DAY_S - 1e-9)
+    last_day = math.floor(end / DAY_S + 1e-9)  # the days [first_day, last_day) lie whole in the run
+    if last_day <= first_day:
+        raise ValueError(f"no whole day after the burn-in of {burn_in_s:g} s in a run of {end:g} s")
+    steady = samples[(samples["day"] >= first_day) & (samples["day"] < last_day)]
+    grouped = steady.groupby("run", sort=True)
+    daily_low = steady.groupby(["run", "day"])["within_one_third"].min().groupby("run").mean()
+    table = pd.DataFrame({
+        "seed": grouped["seed"].first(),
+        "hours_per_day": grouped["hours_per_day"].first(),
+        "days": last_day - first_day,
+        "within_mean": grouped["within_one_third"].mean(),
+        "within_daily_low": daily_low,
+        "within_worst": grouped["within_one_third"].min(),
+        "mean_mm": grouped["mean_mm"].mean(),
+        "max_mm": grouped["max_mm"].max(),
+    })
+    return table.reset_index()
+
+
+STATISTICS = ("within_daily_low", "within_mean", "within_worst")
+
+
+def hours_for_share(
+    ground: GroundMap,
+    share: float = 0.95,
+    *,
+    weeks: float = 4,
+    burn_in_days: int = 7,
+    runs: int = 10,
+    seed: int | None = None,
+    grass: Grass = Grass(),
+    start_hour: float = 9.0,
+    days="all",
+    statistic: str = "within_daily_low",
+    hours_range=(0.0, 24.0),
+    steps: int = 8,
+    sample_every_s: float = 3600.0,
+    progress: bool = True,
+    **mower,
+) -> pd.DataFrame:
+    """The least hours a day for which ``share`` of the lawn stays within the one-third rule, per run.
+
+    For each run (its own seed, the same for every number of hours tried) a bisection over
+    hours a day: the run is simulated for ``weeks`` weeks at the midpoint of its bracket, its
+    ``statistic`` (:func:`steady_state` after ``burn_in_days``) compared with ``share``, and
+    the bracket halved; all runs bisect at once, in parallel. After ``steps`` halvings the
+    bracket is ``(hours_range[1] - hours_range[0]) / 2**steps`` wide; the answer is its
+    upper end, the least hours tried that met the target. A run that does not meet it
+    even at the top of the range gets ``inf``. The bisection assumes that more hours never
+    give a lower share; with a random mower that is true on average, not run by run, so an
+    answer carries the noise of the runs near it (see :func:`hours_summary` for the interval).
+
+    Parameters
+    ----------
+    share : float
+        The share of the lawn, in (0, 1], that must be at most ``1.5 * h_cut`` tall.
+    statistic : {"within_daily_low", "within_mean", "within_worst"}
+        Which steady-state share must reach ``share`` (:func:`steady_state`): the default
+        asks it of each day's worst moment, on average over the days.
+    hours_range : (float, float)
+        The bracket [h] every bisection starts from; the lower end is never run.
+    steps : int
+        Halvings of the bracket.
+    weeks, burn_in_days, runs, seed, grass, start_hour, days, sample_every_s, progress, **mower
+        As in :func:`grow` and :class:`Schedule` (``mower``: ``n``, ``v``, ``strategy``,
+        ``cutting_width``, ``battery``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per run: ``map, run, seed, share, statistic, cutting_height_mm,
+        growth_mm_per_day, weeks, burn_in_days, hours_low, hours_per_day`` (the answer [h],
+        ``inf`` if not reached), ``resolution_h`` and ``achieved`` (the statistic at the
+        answer). ``attrs`` holds ``master_seed`` and ``evaluations`` (the list of every
+        (run, hours, statistic) tried).
+    """
+    share = _number("share", share, low=0.0, strict=True)
+    if share > 1:
+        raise ValueError(f"share must be <= 1, got {share:g}")
+    if statistic not in STATISTICS:
+        raise ValueError(f"statistic must be one of {', '.join(STATISTICS)}; got {statistic!r}")
+    lo, hi = (_number("hours_range", h, low=0.0) for h in hours_range)
+    if not 0 <= lo < hi <= 24:
+        raise ValueError(f"hours_range must satisfy 0 <= low < high <= 24, got ({lo:g}, {hi:g})")
+    if isinstance(steps, bool) or not isinstance(steps, numbers.Integral) or steps < 0:
+        raise ValueError(f"steps must be a whole number >= 0, got {steps!r}")
+    duration_s = _number("weeks", weeks, low=0.0, strict=True) * WEEK_S
+    burn_in_s = DAY_S * _number("burn_in_days", burn_in_days, low=0.0)
+    master, seeds = run_seeds(seed, runs)
+    schedule = Schedule(hi, start_hour, days)
+    low = np.full(len(seeds), lo)
+    high = np.full(len(seeds), hi)
+    achieved = np.full(len(seeds), np.nan)
+    evaluations = []
+
+    def evaluate(hours):
+        result = grow(ground, duration_s, schedule=schedule, grass=grass, runs=len(seeds), seed=master,
+                      sample_every_s=sample_every_s, quantiles=(), progress=progress, _hours=hours, **mower)
+        stats = steady_state(result.samples, burn_in_s)[statistic].to_numpy()
+        evaluations.extend(zip(range(len(seeds)), hours.tolist(), stats.tolist()))
+        return stats
+
+    top = evaluate(high)
+    reachable = top >= share
+    achieved[reachable] = top[reachable]
+    for _ in range(int(steps)):
+        mid = 0.5 * (low + high)
+        stats = evaluate(np.where(reachable, mid, hi))
+        ok = stats >= share
+        high = np.where(reachable & ok, mid, high)
+        achieved = np.where(reachable & ok, stats, achieved)
+        low = np.where(reachable & ~ok, mid, low)
+    answer = np.where(reachable, high, np.inf)
+    table = pd.DataFrame({
+        "map": ground.name,
+        "run": np.arange(len(seeds)),
+        "seed": seeds.astype(np.int64),
+        "share": share,
+        "statistic": statistic,
+        "cutting_height_mm": grass.cutting_height_mm,
+        "growth_mm_per_day": grass.growth_mm_per_day,
+        "weeks": duration_s / WEEK_S,
+        "burn_in_days": burn_in_s / DAY_S,
+        "hours_low": np.where(reachable, low, np.nan),
+        "hours_per_day": answer,
+        "resolution_h": (hi - lo) / 2 ** int(steps),
+        "achieved": achieved,
+    })
+    table.attrs.update(master_seed=master, evaluations=evaluations)
+    return table
+
+
+def hours_summary(table: pd.DataFrame, by=("map",)) -> pd.DataFrame:
+    """Summarise :func:`hours_for_share` tables: per group, the mean answer with its 95 % interval.
+
+    The interval is that of the mean over the runs, ``mean ± 1.96 sd / sqrt(runs)`` (a normal
+    approximation; every run is an independent lawn-and-mower history); ``q05``/``q95`` are
+    the spread of the runs themselves (5 % and 95 % quantiles of their answers).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per group: the ``by`` columns, ``runs``, ``reached``, ``hours_mean``,
+        ``hours_sd``, ``ci95_low``, ``ci95_high``, ``hours_q05``, ``hours_q95``, ``resolution_h``.
+    """
+    rows = []
+    for key, group in table.groupby(list(by), sort=False):
+        key = key if isinstance(key, tuple) else (key,)
+        h = group["hours_per_day"].to_numpy()
+        finite = np.isfinite(h).all()
+        mean = float(h.mean()) if finite else math.inf
+        sd = float(h.std(ddof=1)) if finite and len(h) > 1 else (0.0 if finite else math.nan)
+        half = 1.96 * sd / math.sqrt(len(h))
+        rows.append({**dict(zip(by, key)), "runs": len(h), "reached": int(np.isfinite(h).sum()), "hours_mean": mean,
+                     "hours_sd": sd, "ci95_low": mean - half, "ci95_high": mean + half,
+                     "hours_q05": float(np.quantile(h, 0.05)) if finite else math.inf,
+                     "hours_q95": float(np.quantile(h, 0.95)) if finite else math.inf,
+                     "resolution_h": float(group["resolution_h"].iloc[0])})
+    return pd.DataFrame(rows)

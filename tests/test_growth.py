@@ -1,0 +1,346 @@
+"""Grass growth under a mowing schedule (lawnsim.growth, lawnsim._kernels.growth/schedule/weeks)."""
+
+import math
+
+import numba
+import numpy as np
+import pandas as pd
+import pytest
+
+import lawnsim
+from lawnsim import GroundMap
+from lawnsim._kernels import records
+from lawnsim._kernels.growth import height_integral, record_cut, start_sward, take_sample
+from lawnsim._kernels.schedule import next_opening, window_end
+from lawnsim.growth import (
+    DAY_S, Grass, Schedule, grow, growth_potential, hours_for_share, hours_summary, parse_days, steady_state,
+)
+from lawnsim.strategies import STRATEGIES, Strategy, register
+
+HOUR = 3600.0
+RING = GroundMap(free=np.array([[1, 1, 1, 1, 1], [1, 0, 0, 0, 1], [1, 0, 0, 0, 1], [1, 0, 0, 0, 1], [1, 1, 1, 1, 1]],
+                               dtype=bool), start=(0.5, 0.5), name="ring")  # a 1 m wide ring around a 3 x 3 m bed
+LOOP = np.array([(0.5, 0.5), (4.5, 0.5), (4.5, 4.5), (0.5, 4.5), (0.5, 0.5)])  # its centre line, 16 m, closed
+
+
+@pytest.fixture(scope="module")
+def loop_strategy():
+    """A route strategy that drives the ring's centre line round and round."""
+    name = "test-ring-loop"
+    if name not in STRATEGIES:
+        register(Strategy(name, "the centre line of the test ring, forever", rule="route", plan=lambda g, s: LOOP))
+    return name
+
+
+def _expected_height(h0, g_per_day, cap, t):
+    return np.minimum(cap, h0 + g_per_day * np.asarray(t) / DAY_S)
+
+
+# -- growth without mowing ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("start_height", [None, 40.0])
+def test_without_mowing_every_pixel_grows_linearly_up_to_the_cap(small_house, start_height):
+    """No mowing day: every sample of every pixel is min(h_max, h0 + g t), and the per-pixel maps are
+    the exact integral of that over the window and its value at the end (to 1e-9 mm)."""
+    grass = Grass(growth_mm_per_day=8.0, cutting_height_mm=30.0, max_height_mm=100.0, start_height_mm=start_height)
+    duration, window = 12 * DAY_S, 2.5 * DAY_S
+    result = grow(small_house, duration, schedule=Schedule(10, days=()), grass=grass, seed=1, progress=False,
+                  sample_every_s=6 * HOUR, window_start_s=window, frame_times_s=[DAY_S, 9.25 * DAY_S])
+    s = result.samples
+    h = _expected_height(grass.start_height, 8.0, 100.0, s["time_s"])
+    for column in ("mean_mm", "max_mm", "q50_mm", "q99_mm"):
+        np.testing.assert_allclose(s[column], h, rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(s["within_one_third"], (h <= 45.0).astype(float))
+    assert (result.timeline()["phase"] == "parked").all()
+    lawn = lawnsim.coverage.lawn_pixels(small_house, 5)
+    for frame, t in zip(result.frames_mm[0], result.frame_times_s):
+        np.testing.assert_allclose(frame[lawn], _expected_height(grass.start_height, 8.0, 100.0, t), atol=1e-9)
+        assert np.isnan(frame[~lawn]).all()
+    # the mean over [window, duration] of min(cap, h0 + g t): linear to the cap (at t_c), then flat
+    h0, g = grass.start_height, 8.0 / DAY_S
+    t_c = (100.0 - h0) / g
+    integral = (h0 * (t_c - window) + 0.5 * g * (t_c**2 - window**2)) + 100.0 * (duration - t_c)
+    np.testing.assert_allclose(result.mean_height_mm[0][lawn], integral / (duration - window), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(result.max_height_mm[0][lawn], 100.0, atol=1e-9)
+    assert np.isnan(result.mean_height_mm[0][~lawn]).all()
+
+
+def test_seasonal_growth_follows_the_daily_rates_of_the_temperatures(simple):
+    """With a temperature series, the unmown height is h_cut plus the sum of the daily rates
+    g_max * GP(T(d)), linear within each day."""
+    temps = [8.0, 14.5, 20.0, 25.5, 12.0]
+    grass = Grass(growth_mm_per_day=6.0, temperatures_c=temps, max_height_mm=500.0)
+    result = grow(simple, 5 * DAY_S, schedule=Schedule(1, days=()), grass=grass, seed=2,
+                  progress=False, sample_every_s=3 * HOUR)
+    rates = 6.0 * growth_potential(np.array(temps))
+    t = result.samples["time_s"].to_numpy()
+    day = np.minimum(np.floor(t / DAY_S).astype(int), 4)
+    rise = np.concatenate([[0.0], np.cumsum(rates)])[day] + rates[day] * (t / DAY_S - day)
+    np.testing.assert_allclose(result.samples["mean_mm"], 30.0 + rise, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(growth_potential([20.0, 25.5, 14.5]), [1.0, math.exp(-0.5), math.exp(-0.5)])
+
+
+def test_temperatures_must_cover_the_run(simple):
+    with pytest.raises(ValueError, match="covers 2 days; the run lasts 3"):
+        grow(simple, 2.5 * DAY_S, schedule=Schedule(2), grass=Grass(temperatures_c=[18, 19]), progress=False)
+
+
+# -- the recorder, directly -----------------------------------------------------------------------
+
+
+def _sward(lawn, n, grass, days, sample_t, snaps=True):
+    shape = (lawn.shape[0] * n, lawn.shape[1] * n)
+    s = len(sample_t)
+    sward = records.Sward(
+        grass.record(days), np.zeros(shape), np.empty(shape), 0.0, np.zeros(shape), np.zeros(shape),
+        np.asarray(sample_t, float), np.array([grass.one_third_height_mm]), np.array([0.5]),
+        np.arange(s) if snaps else np.full(s, -1), np.zeros(s), np.zeros(s), np.zeros((s, 1)), np.zeros((s, 1)),
+        np.zeros((s, *shape)), np.empty(shape[0] * shape[1]), np.empty(16, np.int64), np.zeros(1, np.int64),
+    )
+    start_sward(lawn, n, sward)
+    return sward
+
+
+def test_a_pixel_cut_at_t_has_the_cutting_height_at_t():
+    """record_cut at t, then a sample at t: that pixel is h_cut tall, the others h0 + g t."""
+    lawn = np.ones((1, 1), dtype=bool)
+    grass = Grass(growth_mm_per_day=5.3, cutting_height_mm=30.0, start_height_mm=37.0)
+    t = 1.75 * DAY_S + 123.456
+    sward = _sward(lawn, 2, grass, 3, [t])
+    cut = np.zeros((2, 2), dtype=bool)
+    record_cut(sward, 1, 0, grass.start_height, t)
+    cut[0, 1] = True
+    take_sample(lawn, 2, cut, sward, 0)
+    frame = sward.maps[0]
+    assert frame[0, 1] == 30.0
+    others = np.delete(frame.ravel(), 1)
+    np.testing.assert_allclose(others, 37.0 + 5.3 * t / DAY_S, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("period_h", [0.5, 7.0, 41.0])
+def test_a_pixel_cut_every_T_averages_h_cut_plus_g_T_over_2_in_the_recorder(period_h):
+    """Scripted cuts every T of one pixel: its time-averaged height over whole periods is h_cut + g T / 2."""
+    lawn = np.ones((1, 1), dtype=bool)
+    grass = Grass(growth_mm_per_day=5.3, max_height_mm=1e6)
+    period = period_h * HOUR
+    sward = _sward(lawn, 1, grass, 100, [], snaps=False)
+    cuts = np.arange(1, 40) * period
+    for t in cuts:
+        record_cut(sward, 0, 0, 30.0, t)
+    # area over [0, last cut] = first interval (from t = 0, h0 = h_cut) + 38 whole periods, all alike
+    per_period = height_integral(sward.growth, 30.0, 0.0, 0.0, period)
+    assert sward.area[0, 0] == pytest.approx(39 * per_period, rel=1e-12)
+    assert per_period / period == pytest.approx(30.0 + 5.3 / DAY_S * period / 2, abs=1e-9)
+    assert sward.peak[0, 0] == pytest.approx(30.0 + 5.3 * period / DAY_S, abs=1e-9)
+
+
+@pytest.mark.parametrize(("t_cut", "lo", "hi"), [(0.0, 0.0, 3.0 * DAY_S), (0.3 * DAY_S, 1.2 * DAY_S, 4.9 * DAY_S),
+                                                 (2.0 * DAY_S, 2.0 * DAY_S, 2.5 * DAY_S)])
+def test_height_integral_is_the_integral_of_the_capped_seasonal_height(t_cut, lo, hi):
+    grass = Grass(growth_mm_per_day=30.0, temperatures_c=[20, 10, 30, 18, 25], max_height_mm=80.0)
+    growth = grass.record(5)
+    t = np.linspace(lo, hi, 400_001)
+    g = np.concatenate([[0.0], np.cumsum(grass.daily_rates(5))])
+    rise = lambda s: np.interp(s / DAY_S, np.arange(6), g)  # noqa: E731 (G(t), piecewise linear in days)
+    h = np.minimum(80.0, 30.0 + rise(t) - rise(t_cut))
+    trapezoid = float(np.sum(0.5 * (h[1:] + h[:-1]) * np.diff(t)))
+    # the trapezoid rule is exact on each linear piece; the kinks (day starts, the cap) cost < 1e-7 relative here
+    assert height_integral(growth, 30.0, t_cut, lo, hi) == pytest.approx(trapezoid, rel=1e-7)
+
+
+# -- a scripted route ---------------------------------------------------------------------------
+
+
+def test_a_route_cutting_every_pixel_every_lap_averages_h_cut_plus_g_T_over_2(loop_strategy):
+    """A mower driving the ring's 16 m centre line at v cuts each pixel of a straight part exactly once a
+    lap, every T = 16 m / v; over whole laps its time-averaged height is h_cut + g T / 2 (to 1e-9 mm)."""
+    v = 0.3
+    period = 16.0 / v
+    g_per_day = DAY_S  # 1 mm/s, so that g T / 2 = 26.7 mm is large against any rounding
+    grass = Grass(growth_mm_per_day=g_per_day, max_height_mm=1e9)
+    laps = 40
+    window = 3 * period
+    result = grow(RING, window + laps * period, schedule=Schedule(24, start_hour=0), grass=grass, seed=1, n=10,
+                  v=v, strategy=loop_strategy, battery=None, sample_every_s=period, window_start_s=window,
+                  progress=False)
+    mean = result.mean_height_mm[0]
+    # pixels of the bottom leg (y centre 0.45 or 0.55, within 0.11 m of y = 0.5) more than a disc from the corners
+    xs = (np.arange(50) + 0.5) / 10
+    inner = np.flatnonzero((xs > 0.5 + 0.25) & (xs < 4.5 - 0.25))
+    values = mean[np.ix_([4, 5], inner)]
+    assert values.size == 2 * 34  # x centres 0.85 ... 4.15 m
+    np.testing.assert_allclose(values, 30.0 + g_per_day / DAY_S * period / 2, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(result.max_height_mm[0][np.ix_([4, 5], inner)], 30.0 + period, atol=1e-9)
+    # the pixels 0.35 m from the line are never cut: they grow all the time
+    assert np.nanmin(result.max_height_mm[0][3]) > 30.0 + 10 * period
+
+
+# -- the schedule -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("schedule", "t", "end", "opens"),
+    [
+        (Schedule(6, 9), 8 * HOUR, -1.0, 9 * HOUR),
+        (Schedule(6, 9), 9 * HOUR, 15 * HOUR, 9 * HOUR),
+        (Schedule(6, 9), 15 * HOUR, -1.0, DAY_S + 9 * HOUR),
+        (Schedule(6, 20), DAY_S + 1 * HOUR, DAY_S + 2 * HOUR, DAY_S + 20 * HOUR),  # past midnight
+        (Schedule(6, 9, "tue"), 10 * HOUR, -1.0, DAY_S + 9 * HOUR),
+        (Schedule(6, 9, "mon-fri"), 4 * DAY_S + 16 * HOUR, -1.0, 7 * DAY_S + 9 * HOUR),
+        (Schedule(24, 0), 3.3 * DAY_S, math.inf, 4 * DAY_S),
+        (Schedule(24, 9, "mon-tue"), 10 * HOUR, DAY_S + 33 * HOUR, DAY_S + 9 * HOUR),  # two windows touch
+        (Schedule(5, 9, ()), 10 * HOUR, -1.0, math.inf),
+    ],
+)
+def test_windows_open_and_close(schedule, t, end, opens):
+    record = schedule.record()
+    assert window_end(record, t) == end
+    assert next_opening(record, t) == opens
+
+
+def test_the_mower_mows_only_inside_its_windows_and_parks_outside(small_house):
+    schedule = Schedule(5.5, 8.5, "mon,wed-fri")
+    result = grow(small_house, 14 * DAY_S, schedule=schedule, seed=3, progress=False, sample_every_s=DAY_S)
+    line = result.timeline()
+    opens = [d * DAY_S + 8.5 * HOUR for d in range(14) if d % 7 in schedule.days]
+    windows = [(o, o + 5.5 * HOUR) for o in opens]
+    inside = lambda a, b: any(o - 1e-6 <= a and b <= c + 1e-6 for o, c in windows)  # noqa: E731
+    mowing = line[line["phase"] == "mowing"]
+    assert len(mowing) > 0 and all(inside(a, b) for a, b in zip(mowing["start_s"], mowing["end_s"]))
+    parked = line[line["phase"] == "parked"]
+    assert all(a >= c - 1e-6 or b <= o + 1e-6 for a, b in zip(parked["start_s"], parked["end_s"]) for o, c in windows)
+    assert set(parked["end_s"].iloc[:-1]) <= set(opens)  # parked until a window opens (the last: the run's end)
+    # every window starts with mowing and ends with a drive home, then charging and parking
+    assert set(line.loc[line["start_s"].isin(opens), "phase"]) == {"mowing"}
+    assert line["phase"].iloc[0] == "parked"
+
+
+@pytest.mark.parametrize(("days", "expected"), [("all", tuple(range(7))), ("mon-fri", (0, 1, 2, 3, 4)),
+                                                ("Mon,Wed,fri", (0, 2, 4)), ("sat-mon", (0, 5, 6)), ([6, 0], (0, 6)),
+                                                ("tuesday", (1,))])
+def test_days_are_parsed(days, expected):
+    assert parse_days(days) == expected
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    (dict(hours_per_day=0), "hours_per_day must be > 0"),
+    (dict(hours_per_day=25), "hours_per_day must be <= 24"),
+    (dict(hours_per_day=5, start_hour=24), "start_hour must be < 24"),
+    (dict(hours_per_day=5, days="mon-frx"), "'frx' is not a weekday"),
+    (dict(hours_per_day=5, days=[7]), "7 is not a weekday"),
+])
+def test_bad_schedules_are_named(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        Schedule(**kwargs)
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    (dict(cutting_height_mm=0), "cutting_height_mm must be > 0"),
+    (dict(max_height_mm=30), "max_height_mm must be > 30"),
+    (dict(start_height_mm=20), "start_height_mm must be >= 30"),
+    (dict(start_height_mm=200), "start_height_mm must be <= max_height_mm"),
+    (dict(growth_mm_per_day=-1), "growth_mm_per_day must be >= 0"),
+    (dict(temperatures_c=[1, float("nan")]), r"temperatures_c\[1\] is not a finite number"),
+])
+def test_bad_grass_is_named(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        Grass(**kwargs)
+
+
+def test_grow_refuses_a_point_cutter_or_a_bad_sampling(simple):
+    with pytest.raises(ValueError, match="sample_every_s must be > 0"):
+        grow(simple, DAY_S, schedule=Schedule(2), sample_every_s=0, progress=False)
+    with pytest.raises(ValueError, match="frame_times_s must lie in"):
+        grow(simple, DAY_S, schedule=Schedule(2), frame_times_s=[2 * DAY_S], progress=False)
+    with pytest.raises(ValueError, match="spiral strategy needs a time step"):
+        grow(simple, DAY_S, schedule=Schedule(2), strategy="spiral", progress=False)
+
+
+# -- sampling, determinism, the tables --------------------------------------------------------------
+
+
+def test_samples_do_not_change_the_run_and_see_exactly_the_cuts_before_them(small_house):
+    """Sampling every 15 min instead of every hour changes nothing the hourly samples show, bit for bit
+    (the recording is split at sample times, the motion never), nor the per-pixel maps; the steady-state
+    daily low from the finer sampling is lower by at most the largest change of the share in 15 min."""
+    options = dict(schedule=Schedule(6), runs=2, seed=5, progress=False, window_start_s=4 * DAY_S)
+    hourly = grow(small_house, 10 * DAY_S, sample_every_s=HOUR, **options)
+    fine = grow(small_house, 10 * DAY_S, sample_every_s=HOUR / 4, **options)
+    common = fine.samples[fine.samples["time_s"].isin(hourly.samples["time_s"])].reset_index(drop=True)
+    pd.testing.assert_frame_equal(common, hourly.samples, check_exact=True)
+    np.testing.assert_array_equal(fine.mean_height_mm, hourly.mean_height_mm)
+    np.testing.assert_array_equal(fine.max_height_mm, hourly.max_height_mm)
+    a = steady_state(hourly.samples, 4 * DAY_S)
+    b = steady_state(fine.samples, 4 * DAY_S)
+    step = fine.samples.groupby("run")["within_one_third"].diff().abs().max()
+    assert (b["within_daily_low"] <= a["within_daily_low"]).all()
+    assert (a["within_daily_low"] - b["within_daily_low"]).max() <= step
+
+
+def test_a_sample_equals_the_end_of_a_run_that_stops_at_its_time(small_house):
+    """The height map sampled at t inside a mowing window equals the final map of the same run stopped at
+    t: a sample sees the cuts made up to t and none after (a move that spans t is split in the recording)."""
+    t = 2 * DAY_S + 11.3 * HOUR
+    long_run = grow(small_house, 3 * DAY_S, schedule=Schedule(6), seed=9, progress=False, frame_times_s=[t])
+    stopped = grow(small_house, t, schedule=Schedule(6), seed=9, progress=False, frame_times_s=[t])
+    line = long_run.timeline()
+    assert line[(line["start_s"] <= t) & (line["end_s"] > t)]["phase"].item() == "mowing"
+    np.testing.assert_allclose(long_run.frames_mm[0, 0], stopped.frames_mm[0, 0], rtol=0, atol=1e-9, equal_nan=True)
+
+
+def test_results_do_not_depend_on_the_number_of_threads(small_house):
+    options = dict(schedule=Schedule(4.5, days="mon-sat"), runs=4, seed=11, progress=False, window_start_s=DAY_S,
+                   grass=Grass(temperatures_c=np.linspace(10, 22, 6)))
+    before = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = grow(small_house, 6 * DAY_S, **options)
+        numba.set_num_threads(min(2, numba.config.NUMBA_NUM_THREADS))
+        two = grow(small_house, 6 * DAY_S, **options)
+    finally:
+        numba.set_num_threads(before)
+    pd.testing.assert_frame_equal(one.samples, two.samples, check_exact=True)
+    np.testing.assert_array_equal(one.mean_height_mm, two.mean_height_mm)
+    np.testing.assert_array_equal(one.max_height_mm, two.max_height_mm)
+
+
+def test_the_samples_table_is_tidy(small_house):
+    result = grow(small_house, 2 * DAY_S, schedule=Schedule(3), runs=3, seed=1, progress=False,
+                  sample_every_s=6 * HOUR, thresholds_mm=[40, 60])
+    s = result.samples
+    assert len(s) == 3 * 9 and not s.duplicated(["run", "time_s"]).any()
+    assert list(s["seed"].unique()) == list(lawnsim.run_seeds(1, 3)[1])
+    assert {"above_40mm", "above_60mm", "q50_mm", "q99_mm", "within_one_third", "mean_mm", "max_mm"} <= set(s.columns)
+    assert ((s["above_60mm"] <= s["above_40mm"]) & (s["above_40mm"] <= 1)).all()
+    pixels = result.pixel_table()
+    assert len(pixels) == 3 * 603 * 25 and pixels["mean_height_mm"].notna().all()
+
+
+# -- the workload search ----------------------------------------------------------------------------
+
+
+def test_hours_for_share_brackets_each_run_between_a_miss_and_a_hit(simple):
+    """Every run's answer met the target, the bracket's lower end did not (when it was tried), and
+    the summary's interval holds the mean."""
+    table = hours_for_share(simple, 0.9, weeks=1, burn_in_days=2, runs=3, seed=4, steps=4, hours_range=(0, 8),
+                            progress=False)
+    assert (table["resolution_h"] == 0.5).all()
+    evaluations = pd.DataFrame(table.attrs["evaluations"], columns=["run", "hours", "stat"])
+    for row in table.itertuples():
+        tried = evaluations[evaluations["run"] == row.run]
+        assert tried.loc[tried["hours"] == row.hours_per_day, "stat"].max() >= 0.9
+        below = tried[tried["hours"] == row.hours_low]
+        assert below.empty or (below["stat"] < 0.9).all()
+        assert row.hours_per_day - row.hours_low == pytest.approx(0.5)
+    summary = hours_summary(table)
+    assert summary["ci95_low"].item() <= summary["hours_mean"].item() <= summary["ci95_high"].item()
+    assert summary["reached"].item() == 3
+
+
+def test_an_unreachable_share_gives_inf(simple):
+    fast = Grass(growth_mm_per_day=100.0)  # 15 mm of room in 3.6 h: half an hour of mowing a day cannot keep up
+    table = hours_for_share(simple, 1.0, weeks=1, burn_in_days=2, runs=2, seed=4, steps=1, hours_range=(0, 0.5),
+                            grass=fast, progress=False)
+    assert np.isinf(table["hours_per_day"]).all()
+    assert hours_summary(table)["reached"].item() == 0
