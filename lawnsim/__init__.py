@@ -10,6 +10,7 @@ from . import analysis
 from .battery import Battery
 from .defaults import MOWER_SPEED
 from .experiments import compare_strategies, physical_bound_s, run_many
+from .growth import Grass, Schedule, grow, hours_for_share
 from .inputs import MemoryLimitError, TrappedError
 from .maps import GroundMap, MapError, read_map
 from .mower import Mower
@@ -22,14 +23,18 @@ __all__ = [
     "MOWER_SPEED",
     "STRATEGIES",
     "Battery",
+    "Grass",
     "GroundMap",
     "MapError",
     "MemoryLimitError",
     "Mower",
+    "Schedule",
     "SimulationResult",
     "Strategy",
     "TrappedError",
     "compare_strategies",
+    "grow",
+    "hours_for_share",
     "physical_bound_s",
     "read_map",
     "register",
@@ -42,6 +47,7 @@ __all__ = [
 __version__ = "0.1.0"
 
 _PLOTTING = ("plot_map", "plot_trace", "plot_coverage", "animate_trace")
+_GROWTH_PLOTTING = ("plot_height_map", "plot_height_distribution", "plot_share_within", "animate_heights")
 
 
 def __getattr__(name):  # plotting is imported on first use: matplotlib is slow to import
@@ -49,4 +55,8 @@ def __getattr__(name):  # plotting is imported on first use: matplotlib is slow 
         from . import plotting
 
         return getattr(plotting, name)
+    if name in _GROWTH_PLOTTING:
+        from . import growth_plots
+
+        return getattr(growth_plots, name)
     raise AttributeError(f"module 'lawnsim' has no attribute {name!r}")

@@ -11,6 +11,11 @@
 
 ``lawnsim report [--data data] [--maps maps] [--out report]``: the written report from the tables.
 
+``lawnsim grow MAP [--weeks 4] [--hours-per-day 10] [--start 09:00] [--days mon-sun] [--growth 5.3]
+[--cutting-height 30] [--runs R] [--find-hours SHARE] [--table FILE.csv] ...``: grass growth under a
+mowing schedule, the share of the lawn within the one-third rule in steady state, or the least
+hours a day that keep a share of it there.
+
 Bad input (a missing or malformed map, parameters out of range, an unknown
 option, a trapped robot) prints one line ``lawnsim: error: ...`` on stderr and
 exits with status 2; nothing already written is left half-written.
@@ -31,7 +36,7 @@ import pandas as pd
 from . import __version__
 from .analysis import sample_sd
 from .experiments import compare_strategies, run_many
-from .files import atomic_write
+from .files import atomic_write, write_table
 from .maps import MapError, read_map
 from .battery import Battery
 from .strategies import STRATEGIES
@@ -177,7 +182,210 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--maps", type=Path, default=Path("maps"), help="folder of the ground maps (default maps)")
     report.add_argument("--out", type=Path, default=Path("report"), help="output folder (default report)")
     report.set_defaults(handler=_report)
+    _add_grow(commands)
     return parser
+
+
+_SPANS = {"s": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0, "d": 86400.0, "w": 604800.0}
+
+
+def _span(text: str) -> float:
+    """``"90m"``, ``"1h"``, ``"7d"``, ``"2w"`` or seconds -> seconds (>= 0)."""
+    item = text.strip().lower()
+    unit = next((u for u in ("min", "s", "m", "h", "d", "w") if item.endswith(u)), "")
+    value = _non_negative(item[: len(item) - len(unit)] if unit else item)
+    return value * _SPANS.get(unit, 1.0)
+
+
+def _clock_time(text: str) -> float:
+    """``"09:30"`` or ``"9.5"`` -> hours after midnight, in [0, 24)."""
+    item = text.strip()
+    if ":" in item:
+        hours, _, minutes = item.partition(":")
+        try:
+            value = int(hours) + int(minutes) / 60
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a time of day: {text!r} (use e.g. 09:30)") from None
+        if not 0 <= int(minutes) < 60:
+            raise argparse.ArgumentTypeError(f"not a time of day: {text!r} (use e.g. 09:30)")
+    else:
+        value = _non_negative(item)
+    if not 0 <= value < 24:
+        raise argparse.ArgumentTypeError(f"must lie in [0, 24), got {text}")
+    return value
+
+
+def _share(text: str) -> float:
+    value = _number(text)
+    if not 0 < value <= 1:
+        raise argparse.ArgumentTypeError(f"must lie in (0, 1], got {text}")
+    return value
+
+
+def _add_grow(commands) -> None:
+    grow = commands.add_parser(
+        "grow", help="grass growth under a mowing schedule: the lawn's height over weeks, the hours that keep it short",
+    )
+    grow.add_argument("map", metavar="MAP", help="ground map file")
+    duration = grow.add_mutually_exclusive_group()
+    duration.add_argument("--weeks", type=_positive, default=4.0, help="simulated weeks (default %(default)g)")
+    duration.add_argument("--days", type=_positive, dest="run_days", metavar="DAYS", help="simulated days")
+    grow.add_argument("--hours-per-day", type=_positive, default=10.0, metavar="H",
+                      help="length of the daily mowing window [h], at most 24 (default %(default)g)")
+    grow.add_argument("--start", type=_clock_time, default=9.0, metavar="HH:MM",
+                      help="when the window opens (default 09:00)")
+    grow.add_argument("--weekdays", default="all", metavar="DAYS",
+                      help="days with a window, e.g. mon-fri or mon,wed,fri (default all)")
+    grow.add_argument("--growth", type=_non_negative, default=5.3, metavar="MM_PER_DAY",
+                      help="growth rate [mm/day]; with --temperatures the rate at 20 °C (default %(default)g)")
+    grow.add_argument("--temperatures", type=Path, metavar="FILE",
+                      help="daily mean temperatures [°C], one a line from day 0 (PACE Turf's growth potential)")
+    grow.add_argument("--cutting-height", type=_positive, default=30.0, metavar="MM", help="(default %(default)g mm)")
+    grow.add_argument("--max-height", type=_positive, default=150.0, metavar="MM",
+                      help="cap on the height, an assumption (default %(default)g mm)")
+    grow.add_argument("--start-height", type=_positive, metavar="MM", help="the lawn's height at the start "
+                      "(default: the cutting height)")
+    grow.add_argument("--burn-in", type=_span, default=7 * 86400.0, metavar="SPAN",
+                      help="left out of the steady state, e.g. 7d (default 7d)")
+    grow.add_argument("--sample-every", type=_span, default=3600.0, metavar="SPAN",
+                      help="interval of the height samples, e.g. 1h or 15m (default 1h)")
+    grow.add_argument("--runs", type=_whole(1), default=1, help="independent runs (default %(default)s)")
+    grow.add_argument("--seed", type=_whole(0), default=None, help="master seed (default: fresh, printed)")
+    grow.add_argument("--n", type=_whole(1), default=DEFAULT_N, help="pixels per metre (default %(default)s)")
+    grow.add_argument("--v", type=_positive, default=MOWER_SPEED, help="speed [m/s] (default %(default)s)")
+    grow.add_argument("--cutting-width", type=_positive, default=DEFAULT_CUTTING_WIDTH, metavar="W",
+                      help="width of the cutting disc [m] (default %(default)s)")
+    battery = grow.add_mutually_exclusive_group()
+    battery.add_argument("--battery", type=_battery, default=Battery(), metavar="RUN_MIN,CHARGE_MIN",
+                         help="battery (default 70,60)")
+    battery.add_argument("--no-battery", action="store_true", help="a mower that never charges")
+    grow.add_argument("--strategy", choices=[name for name, s in STRATEGIES.items() if s.exact], default="random",
+                      help="movement strategy (default %(default)s)")
+    grow.add_argument("--find-hours", type=_share, metavar="SHARE",
+                      help="instead: the least hours a day that keep SHARE of the lawn within the one-third rule "
+                      "at each day's worst moment (bisection over 0-24 h, per run)")
+    grow.add_argument("--steps", type=_whole(1), default=9, help="halvings of the bisection (default %(default)s: "
+                      "24/2^9 = 0.047 h)")
+    grow.add_argument("--table", type=Path, metavar="FILE.csv", help="write the samples (or the search) as CSV")
+    grow.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    grow.set_defaults(handler=_grow)
+
+
+def _temperatures(path: Path) -> list[float]:
+    """Daily mean temperatures from a file: one number a line (a first line that is not a number is a header)."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as err:
+        raise UsageError(f"--temperatures {path}: {err.strerror}") from None
+    except UnicodeDecodeError:
+        raise UsageError(f"--temperatures {path}: not a text file") from None
+    values = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        item = line.split(",")[0].strip()
+        if not item or item.startswith("#"):
+            continue
+        try:
+            value = float(item)
+        except ValueError:
+            if not values and number == 1:
+                continue  # a header
+            raise UsageError(f"{path}, line {number}: not a temperature: {item!r}") from None
+        if not math.isfinite(value):
+            raise UsageError(f"{path}, line {number}: not a finite temperature: {item!r}")
+        values.append(value)
+    if not values:
+        raise UsageError(f"--temperatures {path}: no temperatures in the file")
+    return values
+
+
+def _grow(args) -> int:
+    from .growth import Grass, Schedule, grow, hours_for_share, hours_summary, steady_state
+
+    ground = read_map(args.map)
+    if args.table is not None and args.table.parent and not args.table.parent.is_dir():
+        raise UsageError(f"--table {args.table}: the folder {args.table.parent} does not exist")
+    duration_s = args.run_days * 86400.0 if args.run_days is not None else args.weeks * 604800.0
+    if args.hours_per_day > 24:
+        raise UsageError(f"--hours-per-day must be at most 24, got {args.hours_per_day:g}")
+    if args.burn_in >= duration_s:
+        raise UsageError(f"--burn-in {args.burn_in / 86400:g} d leaves nothing of a {duration_s / 86400:g}-day run")
+    temps = _temperatures(args.temperatures) if args.temperatures is not None else None
+    try:
+        grass = Grass(args.growth, args.cutting_height, args.max_height, args.start_height, temps)
+        schedule = Schedule(args.hours_per_day, args.start, args.weekdays)
+    except ValueError as err:
+        raise UsageError(_option_names(str(err))) from None
+    mower = dict(n=args.n, v=args.v, strategy=args.strategy, cutting_width=args.cutting_width,
+                 battery=None if args.no_battery else args.battery)
+    progress = not args.json and sys.stderr.isatty()
+    if args.find_hours is not None:
+        table = hours_for_share(ground, args.find_hours, weeks=duration_s / 604800.0,
+                                burn_in_days=args.burn_in / 86400.0, runs=args.runs, seed=args.seed, grass=grass,
+                                start_hour=args.start, days=args.weekdays, steps=args.steps,
+                                sample_every_s=args.sample_every, progress=progress, **mower)
+        summary = hours_summary(table).iloc[0]
+        if args.table is not None:
+            write_table(table, args.table, sort_by=["run"])
+        if args.json:
+            runs = [{k: _plain(v) for k, v in row.items()}
+                    for row in table[["run", "seed", "hours_per_day", "hours_low", "achieved"]].to_dict(orient="records")]
+            print(json.dumps({"map": str(args.map), "share": args.find_hours, "master_seed": table.attrs["master_seed"],
+                              "runs": runs, "summary": {k: _plain(v) for k, v in summary.items()}}))
+            return 0
+        print(f"{ground.name}: {ground.lawn_area:g} m² of lawn; {100 * args.find_hours:g} % of it at most "
+              f"{1.5 * args.cutting_height:g} mm tall (1.5 x {args.cutting_height:g} mm) at each day's worst moment, "
+              f"growth {args.growth:g} mm/day; {args.runs} run(s), master seed {table.attrs['master_seed']}")
+        for row in table.itertuples():
+            print(f"run {row.run:3d}  seed {row.seed:10d}  {row.hours_per_day:6.3f} h/day  (share {row.achieved:.4f})")
+        print(f"hours a day: mean {summary['hours_mean']:.3f}, 95 % CI {summary['ci95_low']:.3f} - "
+              f"{summary['ci95_high']:.3f}, runs {summary['hours_q05']:.3f} - {summary['hours_q95']:.3f} "
+              f"(5-95 %), resolution {summary['resolution_h']:.3f} h")
+        if args.table is not None:
+            print(f"wrote     {args.table}")
+        return 0
+    result = grow(ground, duration_s, schedule=schedule, grass=grass, runs=args.runs, seed=args.seed,
+                  sample_every_s=args.sample_every, window_start_s=args.burn_in, progress=progress, **mower)
+    steady = steady_state(result.samples, args.burn_in)
+    if args.table is not None:
+        write_table(result.samples, args.table, sort_by=["run", "time_s"])
+    if args.json:
+        print(json.dumps({"map": str(args.map), "master_seed": result.samples.attrs["master_seed"],
+                          "steady_state": [{k: _plain(v) for k, v in row.items()}
+                                           for row in steady.to_dict(orient="records")]}))
+        return 0
+    print(f"{ground.name}: {ground.lawn_area:g} m² of lawn, {duration_s / 86400:g} days, {schedule.hours_per_day:g} h "
+          f"a day from {_hhmm(schedule.start_hour)} ({schedule.days_label}), growth {args.growth:g} mm/day, "
+          f"cut to {args.cutting_height:g} mm; {args.runs} run(s), master seed {result.samples.attrs['master_seed']}")
+    print(f"steady state after {args.burn_in / 86400:g} days, share of the lawn <= {1.5 * args.cutting_height:g} mm:")
+    for row in steady.itertuples():
+        print(f"run {row.run:3d}  seed {row.seed:10d}  mean {100 * row.within_mean:6.2f} %  daily low "
+              f"{100 * row.within_daily_low:6.2f} %  worst {100 * row.within_worst:6.2f} %  mean height "
+              f"{row.mean_mm:5.1f} mm  tallest {row.max_mm:5.1f} mm")
+    if args.table is not None:
+        print(f"wrote     {args.table}")
+    return 0
+
+
+def _plain(value):
+    """A table value as JSON has it: NumPy scalars as Python ones, inf and NaN as null."""
+    if hasattr(value, "item"):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _hhmm(hours: float) -> str:
+    return f"{int(hours):02d}:{round(60 * (hours % 1)):02d}"
+
+
+def _option_names(message: str) -> str:
+    """A library message in the CLI's words: ``cutting_height_mm`` -> ``--cutting-height``."""
+    for name, option in (("growth_mm_per_day", "--growth"), ("cutting_height_mm", "--cutting-height"),
+                         ("max_height_mm", "--max-height"), ("start_height_mm", "--start-height"),
+                         ("hours_per_day", "--hours-per-day"), ("start_hour", "--start"), ("days:", "--weekdays:")):
+        message = message.replace(name, option)
+    return message
 
 
 def _report(args) -> int:

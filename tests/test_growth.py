@@ -344,3 +344,88 @@ def test_an_unreachable_share_gives_inf(simple):
                             grass=fast, progress=False)
     assert np.isinf(table["hours_per_day"]).all()
     assert hours_summary(table)["reached"].item() == 0
+
+
+# -- the command line -------------------------------------------------------------------------------
+
+
+def test_cli_grow_prints_the_steady_state_and_writes_the_table(maps_dir, tmp_path, capsys):
+    from lawnsim.cli import main
+
+    table = tmp_path / "samples.csv"
+    status = main(["grow", str(maps_dir / "simple.csv"), "--days", "4", "--hours-per-day", "3", "--growth", "4",
+                   "--runs", "2", "--seed", "7", "--burn-in", "2d", "--sample-every", "2h", "--table", str(table)])
+    out = capsys.readouterr().out
+    assert status == 0
+    assert "simple: 18 m² of lawn, 4 days, 3 h a day from 09:00 (mon-sun), growth 4 mm/day" in out
+    assert out.count("daily low") == 2
+    written = pd.read_csv(table)
+    assert len(written) == 2 * 49 and set(written["seed"]) == set(lawnsim.run_seeds(7, 2)[1].tolist())
+
+
+def test_cli_grow_finds_the_hours(maps_dir, capsys):
+    import json
+
+    from lawnsim.cli import main
+
+    status = main(["grow", str(maps_dir / "simple.csv"), "--weeks", "1", "--burn-in", "2d", "--find-hours", "0.9",
+                   "--runs", "2", "--seed", "3", "--steps", "3", "--json"])
+    answer = json.loads(capsys.readouterr().out)
+    assert status == 0
+    assert len(answer["runs"]) == 2 and all(0 < run["hours_per_day"] <= 24 for run in answer["runs"])
+    assert all(run["achieved"] >= 0.9 for run in answer["runs"])
+    assert answer["summary"]["resolution_h"] == 3.0 and answer["summary"]["runs"] == 2
+    assert isinstance(answer["summary"]["runs"], int)
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["--hours-per-day", "25"], "--hours-per-day must be at most 24, got 25"),
+    (["--weekdays", "mon-frx"], "--weekdays: 'frx' is not a weekday"),
+    (["--cutting-height", "50", "--max-height", "40"], "--max-height must be > 50, got 40"),
+    (["--start", "25:00"], "argument --start: must lie in [0, 24), got 25:00"),
+    (["--burn-in", "5w"], "--burn-in 35 d leaves nothing of a 28-day run"),
+    (["--find-hours", "1.5"], "argument --find-hours: must lie in (0, 1], got 1.5"),
+    (["--sample-every", "0"], "sample_every_s must be > 0"),
+])
+def test_cli_grow_bad_input_is_one_line_and_exit_2(maps_dir, capsys, argv, message):
+    from lawnsim.cli import main
+
+    assert main(["grow", str(maps_dir / "simple.csv"), *argv]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("lawnsim: error: ") and message in err
+
+
+def test_cli_grow_reads_temperatures_and_names_a_bad_line(maps_dir, tmp_path, capsys):
+    from lawnsim.cli import main
+
+    temps = tmp_path / "t.csv"
+    temps.write_text("temperature_c\n15\n17\nwarm\n")
+    assert main(["grow", str(maps_dir / "simple.csv"), "--days", "3", "--burn-in", "1d", "--temperatures",
+                 str(temps)]) == 2
+    assert f"{temps}, line 4: not a temperature: 'warm'" in capsys.readouterr().err
+    temps.write_text("temperature_c\n15\n17\n19\n")
+    assert main(["grow", str(maps_dir / "simple.csv"), "--days", "3", "--burn-in", "1d", "--temperatures",
+                 str(temps)]) == 0
+
+
+@pytest.mark.slow
+def test_cli_grow_stops_within_a_second_on_ctrl_c(maps_dir, small_house):
+    """SIGINT during a long run: exit status 130 within about a second (the kernel looks at its stop flag)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    grow(small_house, DAY_S, schedule=Schedule(20), runs=2, seed=1, progress=False)  # the kernels in the disk cache
+    process = subprocess.Popen([sys.executable, "-m", "lawnsim", "grow", str(maps_dir / "small_house.csv"),
+                                "--weeks", "2000", "--runs", "2", "--hours-per-day", "20"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(8.0)  # loaded from the cache and deep inside the kernel (the run takes minutes)
+    assert process.poll() is None
+    sent = time.perf_counter()
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=30)
+    waited = time.perf_counter() - sent
+    assert process.returncode == 130, err
+    assert err == "lawnsim: interrupted\n"
+    assert waited < 2.0  # the call waits up to 1 s for the kernel's threads to stop

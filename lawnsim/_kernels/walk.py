@@ -48,6 +48,7 @@ from .schedule import next_opening, window_end
 
 EPS = 1e-9  # [clock units] slack of the clock comparisons (exact motion's rounding); steps are integers
 POLL_EVERY = 4096  # moves between two looks at Tally.stop
+CLOCK_SLACK = 1e-12  # relative slack of a timed run's clock comparisons (about 4500 ulps)
 
 Checks = namedtuple("Checks", ["checkpoint_s", "level_pixels"])
 """What a batch run reports: coverage counts at the times ``checkpoint_s`` [s] (sorted), and the
@@ -304,6 +305,9 @@ def walk(ground, motion, machine, plan, tally, seed, schedule):
     state = State(ground.x0, ground.y0, 1.0, 0.0, 0.0)
     record_position(motion, tally, state)
     scheduled = schedule.on
+    # a timer's runs last weeks: their clock compares with a slack relative to the run's length, above its
+    # rounding (one ulp of 2.4e6 s, four weeks, is 4.7e-10 s; of 1.8e7 s, 30 weeks, 3.7e-9 s > EPS)
+    slack = EPS + CLOCK_SLACK * end if scheduled else EPS
     closes = window_end(schedule, 0.0) if scheduled else math.inf  # [s] the mowing window closes
     if closes >= 0.0:  # (a parked mower's blade does not turn)
         cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0))
@@ -326,7 +330,7 @@ def walk(ground, motion, machine, plan, tally, seed, schedule):
     resume_y = state.y
     moves = 0
     status = OK
-    while end - state.clock > EPS:
+    while end - state.clock > slack:
         moves += 1
         if moves % POLL_EVERY == 0 and tally.stop[0] != 0:
             status = INTERRUPTED
@@ -334,7 +338,7 @@ def walk(ground, motion, machine, plan, tally, seed, schedule):
         if motion.exact and moves > motion.max_moves:
             status = TOO_MANY_MOVES
             break
-        if phase == MOW and scheduled and closes - state.clock <= EPS:  # the window has closed: home, to park
+        if phase == MOW and scheduled and closes - state.clock <= slack:  # the window has closed: home, to park
             charge_due = machine.charge * min(1.0, used / machine.run) if battery else 0.0
             used = 0.0
             resume_x = state.x
@@ -353,7 +357,7 @@ def walk(ground, motion, machine, plan, tally, seed, schedule):
             if status != OK:
                 break
             used += state.clock - before
-            if battery and used >= machine.run - EPS and end - state.clock > EPS:
+            if battery and used >= machine.run - slack and end - state.clock > slack:
                 used = 0.0
                 charge_due = machine.charge
                 n_path = plan_home(ground, tally, state.x, state.y)
@@ -365,7 +369,7 @@ def walk(ground, motion, machine, plan, tally, seed, schedule):
                     record_event(tally, seconds(motion, state.clock), HOME)
         elif phase == HOME or phase == BACK:
             state, target = follow(ground, motion, machine, tally, state, n_path, target)
-            if target >= n_path and end - state.clock > EPS:
+            if target >= n_path and end - state.clock > slack:
                 if phase == HOME:
                     phase = CHARGE
                     charge_left = charge_due
@@ -380,13 +384,13 @@ def walk(ground, motion, machine, plan, tally, seed, schedule):
             charge_left = 0.0
         else:
             state, charge_left = charge(motion, tally, state, charge_left, end)
-        if phase == CHARGE and charge_left <= EPS and end - state.clock > EPS and scheduled:
+        if phase == CHARGE and charge_left <= slack and end - state.clock > slack and scheduled:
             closes = window_end(schedule, state.clock)
             if closes < 0.0:  # charged outside the window: park
                 phase = PARKED
                 opens = next_opening(schedule, state.clock)
                 record_event(tally, state.clock, PARKED)
-        if phase == CHARGE and charge_left <= EPS and end - state.clock > EPS:  # charged: leave
+        if phase == CHARGE and charge_left <= slack and end - state.clock > slack:  # charged: leave
             if plan.code == ROUTE:  # back to where the route was left
                 phase = BACK
                 n_path = way_back(ground, tally, resume_x, resume_y)
