@@ -353,6 +353,8 @@ class GrowthResult:
         The height map [mm] at each of ``frame_times_s`` (NaN off the lawn).
     events : list of ndarray
         Per run, ``(time [s], phase)`` at every change of phase (``lawnsim._kernels.records.PHASE_NAMES``).
+    final_positions : ndarray, shape (runs, 2)
+        Where each run's mower ends [m].
     ground, grass, schedule, n, duration_s, window_start_s, seeds
         What was run.
     """
@@ -363,6 +365,7 @@ class GrowthResult:
     frame_times_s: np.ndarray
     frames_mm: np.ndarray
     events: list
+    final_positions: np.ndarray
     ground: GroundMap
     grass: Grass
     schedule: Schedule
@@ -550,8 +553,8 @@ def grow(
                            quantiles)
     table.attrs.update(master_seed=master, lawn_pixels=int(lawn.sum()), window_start_s=window_start_s)
     events = [out.events[r, : out.counter[r, records.N_EVENTS]].copy() for r in range(runs)]
-    return GrowthResult(table, mean_map, max_map, frames, frames_mm, events, ground, grass, schedule, params.n,
-                        duration_s, window_start_s, seeds)
+    return GrowthResult(table, mean_map, max_map, frames, frames_mm, events, out.final * c, ground, grass, schedule,
+                        params.n, duration_s, window_start_s, seeds)
 
 
 def _check_redraws(max_redraws) -> int:

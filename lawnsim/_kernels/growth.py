@@ -35,8 +35,17 @@ DAY = 86400.0  # [s]
 def growth_to(growth, t):
     """``G(t)`` [mm]: the growth from ``t = 0`` to ``t`` [s] (``t >= 0``)."""
     last = growth.rate.shape[0] - 1
+    if last == 0:  # one rate for the whole run
+        return growth.rate[0] * t
     d = min(int(t / DAY), last)
     return growth.rise[d] + growth.rate[d] * (t - d * DAY)
+
+
+@kernel
+def _same_rate(growth, t0, t1):
+    """Whether the growth rate is the same all through ``[t0, t1]`` (one day, or one rate for the run)."""
+    last = growth.rate.shape[0] - 1
+    return last == 0 or min(int(t0 / DAY), last) == min(int(t1 / DAY), last)
 
 
 @kernel
@@ -87,16 +96,26 @@ def height_integral(growth, base, t_cut, lo, hi):
 @kernel
 def record_cut(sward, px, py, base, t):
     """Pixel ``(px, py)``, ``base`` mm tall at its last cut, is cut at ``t`` [s]: its height over the
-    recording window is added to ``area`` and ``peak``, and its last-cut time becomes ``t``."""
-    t_cut = sward.last[py, px]
+    recording window is added to ``area`` and ``peak``, and its last-cut time becomes ``t``.
+
+    The common case, one linear piece (no change of rate, no cap) from the last cut to ``t``
+    inside the window, is the trapezoid ``(t - t_cut) * (base + rise / 2)``, exact for a
+    linear height; otherwise :func:`height_integral` walks the pieces.
+    """
+    growth = sward.growth
+    g_t = growth_to(growth, t)
     if t >= sward.window:
-        lo = max(t_cut, sward.window)
-        sward.area[py, px] += height_integral(sward.growth, base, t_cut, lo, t)
-        h = height(sward.growth, base, t_cut, t)
+        t_cut = sward.last[py, px]
+        rise = g_t - (sward.key[py, px] + base)  # G(t) - G(t_cut): the key holds G(t_cut) - base
+        h = min(growth.h_max, base + rise)
+        if t_cut >= sward.window and h < growth.h_max and _same_rate(growth, t_cut, t):
+            sward.area[py, px] += (t - t_cut) * (base + 0.5 * rise)
+        else:
+            sward.area[py, px] += height_integral(growth, base, t_cut, max(t_cut, sward.window), t)
         if h > sward.peak[py, px]:
             sward.peak[py, px] = h
     sward.last[py, px] = t
-    sward.key[py, px] = growth_to(sward.growth, t) - sward.growth.h_cut
+    sward.key[py, px] = g_t - growth.h_cut
 
 
 @kernel
