@@ -55,7 +55,7 @@ from .inputs import (
 )
 from .maps import GroundMap
 from .mower import mower_settings
-from .seeds import run_seeds
+from .seeds import resolve_seed, run_seeds
 
 __all__ = [
     "DAY_S", "DEFAULT_CUTTING_HEIGHT_MM", "DEFAULT_GROWTH_MM_PER_DAY", "DEFAULT_MAX_HEIGHT_MM", "WEEKDAYS",
@@ -343,7 +343,7 @@ class GrowthResult:
         ``max_mm``, one ``q<percent>_mm`` per quantile, one ``above_<h>mm`` per threshold
         height (the fraction of the lawn taller than ``h``), and ``within_one_third`` (the
         fraction of the lawn at most ``1.5 * h_cut`` tall). ``attrs`` holds
-        ``master_seed``, ``lawn_pixels``, ``window_start_s``.
+        ``master_seed`` (``None`` when the seeds were given), ``lawn_pixels``, ``window_start_s``.
     mean_height_mm, max_height_mm : ndarray, shape (runs, rows*n, cols*n)
         Per pixel, the time-averaged and the largest height [mm] over
         ``[window_start_s, duration_s]`` (NaN off the lawn); row 0 is the bottom of the map.
@@ -408,6 +408,7 @@ def grow(
     grass: Grass = Grass(),
     runs: int = 1,
     seed: int | None = None,
+    seeds=None,
     n: int = DEFAULT_N,
     v: float = MOWER_SPEED,
     strategy: str = "random",
@@ -441,6 +442,9 @@ def grow(
         The growth model.
     runs, seed
         Number of runs and master seed (run ``i`` has seed ``lawnsim.run_seeds(seed, runs)[1][i]``).
+    seeds : sequence of int, optional
+        The runs' own seeds instead (``runs`` and ``seed`` are then not used): ``seeds=[s]``
+        repeats the run whose ``seed`` column is ``s``.
     n, v, strategy, cutting_width, battery, max_redraws
         As in :func:`lawnsim.simulate` (the strategy must have an exact form).
     sample_every_s : float
@@ -483,7 +487,13 @@ def grow(
     if duration_s <= 0:
         raise ValueError(f"duration_s must be > 0, got {duration_s:g}")
     model = mower_settings("disc", cutting_width, battery, strategy, None)
-    master, seeds = run_seeds(seed, runs)
+    if seeds is None:
+        master, seeds = run_seeds(seed, runs)
+    else:
+        master = None
+        seeds = np.array([resolve_seed(s) for s in np.atleast_1d(np.asarray(seeds, dtype=object))], dtype=np.uint32)
+        if seeds.size == 0:
+            raise ValueError("seeds is empty")
     runs = len(seeds)
     days = int(math.ceil(duration_s / DAY_S))
     growth = grass.record(days)

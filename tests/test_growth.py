@@ -289,6 +289,14 @@ def test_a_sample_equals_the_end_of_a_run_that_stops_at_its_time(small_house):
     np.testing.assert_allclose(long_run.frames_mm[0, 0], stopped.frames_mm[0, 0], rtol=0, atol=1e-9, equal_nan=True)
 
 
+def test_a_run_is_repeated_from_its_seed(small_house):
+    batch = grow(small_house, 2 * DAY_S, schedule=Schedule(5), runs=3, seed=21, progress=False)
+    again = grow(small_house, 2 * DAY_S, schedule=Schedule(5), seeds=[batch.seeds[2]], progress=False)
+    third = batch.samples[batch.samples["run"] == 2].drop(columns="run").reset_index(drop=True)
+    pd.testing.assert_frame_equal(again.samples.drop(columns="run"), third, check_exact=True)
+    np.testing.assert_array_equal(again.max_height_mm[0], batch.max_height_mm[2])
+
+
 def test_results_do_not_depend_on_the_number_of_threads(small_house):
     options = dict(schedule=Schedule(4.5, days="mon-sat"), runs=4, seed=11, progress=False, window_start_s=DAY_S,
                    grass=Grass(temperatures_c=np.linspace(10, 22, 6)))

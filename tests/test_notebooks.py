@@ -30,6 +30,8 @@ TABLES = {  # table in data/ -> the notebook that writes it
     "my_map_summary.csv": "06-my-map.ipynb",
     "disc_convergence.csv": "07-realistic-mower.ipynb",
     "exact_vs_stepped.csv": "07-realistic-mower.ipynb",
+    **{f"growth_{name}.csv": "09-grass-growth.ipynb"
+       for name in ("month", "days", "hours", "variants", "workload", "pixels", "season")},
 }
 NBVAL_TIMEOUT_S = 900
 KERNEL_ENVIRONMENT = {  # as scripts/run_notebooks.py runs them
