@@ -289,6 +289,25 @@ def test_a_sample_equals_the_end_of_a_run_that_stops_at_its_time(small_house):
     np.testing.assert_allclose(long_run.frames_mm[0, 0], stopped.frames_mm[0, 0], rtol=0, atol=1e-9, equal_nan=True)
 
 
+def test_the_samples_are_the_statistics_of_the_height_maps(small_house):
+    """Mean, maximum, quantiles and the one-third share of each sample equal NumPy's on the kept height map."""
+    times = np.arange(0, 4 * DAY_S + 1, 5 * HOUR)
+    quantiles = (0.0, 0.05, 0.5, 0.9, 0.95, 0.99, 1.0)
+    result = grow(small_house, 4 * DAY_S, schedule=Schedule(3), seed=8, progress=False, sample_every_s=5 * HOUR,
+                  frame_times_s=times, quantiles=quantiles, thresholds_mm=[33.3])
+    s = result.samples.set_index("time_s")
+    for frame, t in zip(result.frames_mm[0], result.frame_times_s):
+        h = frame[np.isfinite(frame)]
+        row = s.loc[t]
+        assert h.size == 603 * 25
+        np.testing.assert_allclose([row[f"q{100 * q:g}_mm"] for q in quantiles], np.quantile(h, quantiles),
+                                   rtol=0, atol=1e-12)
+        assert row["mean_mm"] == pytest.approx(h.mean(), abs=1e-9)
+        assert row["max_mm"] == h.max()
+        assert row["within_one_third"] == pytest.approx(np.mean(h <= 45.0), abs=1e-12)  # 1 - the share above
+        assert row["above_33.3mm"] == np.mean(h > 33.3)
+
+
 def test_a_run_is_repeated_from_its_seed(small_house):
     batch = grow(small_house, 2 * DAY_S, schedule=Schedule(5), runs=3, seed=21, progress=False)
     again = grow(small_house, 2 * DAY_S, schedule=Schedule(5), seeds=[batch.seeds[2]], progress=False)

@@ -159,14 +159,21 @@ def _bin_of(h, lo, scale, last):
 
 
 @kernel
+def _rank(quantiles, j, m):
+    """The ``j``-th order statistic (0-based rank) the quantiles need: ``floor(q (m - 1))`` for even
+    ``j``, the next one for odd ``j``, of quantile ``j // 2``; ascending in ``j`` for sorted quantiles."""
+    return min(int(math.floor(quantiles[j // 2] * (m - 1))) + j % 2, m - 1)
+
+
+@kernel
 def select_quantiles(values, m, lo, hi, quantiles, bins, out):
-    """The ``quantiles`` of ``values[:m]`` (all in ``[lo, hi]``) into ``out``: exact, interpolated
+    """The sorted ``quantiles`` of ``values[:m]`` (all in ``[lo, hi]``) into ``out``: exact, interpolated
     linearly between order statistics (NumPy's default ``method="linear"``).
 
     A histogram of ``bins.shape[0]`` equal bins over ``[lo, hi]`` finds the bins that hold
     the order statistics needed; only those bins' values are gathered (to the front of
     ``values``, which is reordered) and sorted, so a sample costs a few passes over the
-    lawn instead of a sort of it.
+    lawn and two over the bins instead of a sort of the lawn.
     """
     n_q = quantiles.shape[0]
     if n_q == 0 or m == 0:
@@ -182,46 +189,40 @@ def select_quantiles(values, m, lo, hi, quantiles, bins, out):
         bins[b] = 0
     for i in range(m):
         bins[_bin_of(values[i], lo, scale, last)] += 1
-    # flag the bins that hold the order statistics k and k + 1 of every quantile (bins[b] < 0)
-    for i in range(n_q):
-        k = int(math.floor(quantiles[i] * (m - 1)))
-        for rank in (k, min(k + 1, m - 1)):
-            seen = 0
-            for b in range(n_bins):
-                count = bins[b] if bins[b] >= 0 else -bins[b] - 1
-                if rank < seen + count:
-                    if bins[b] >= 0:
-                        bins[b] = -bins[b] - 1
-                    break
-                seen += count
+    # flag (bins[b] = -count - 1) the bins that hold the ranks, in one pass: the ranks ascend
+    j = 0
+    seen = 0
+    for b in range(n_bins):
+        count = bins[b]
+        while j < 2 * n_q and _rank(quantiles, j, m) < seen + count:
+            bins[b] = -count - 1
+            j += 1
+        seen += count
     gathered = 0
     for i in range(m):
         if bins[_bin_of(values[i], lo, scale, last)] < 0:
             values[gathered], values[i] = values[i], values[gathered]
             gathered += 1
     heapsort(values, gathered)
-    for i in range(n_q):
-        position = quantiles[i] * (m - 1)
-        k = int(math.floor(position))
-        a = _order_statistic(values, bins, k)
-        b = _order_statistic(values, bins, min(k + 1, m - 1))
-        out[i] = a + (b - a) * (position - k)
-
-
-@kernel
-def _order_statistic(values, bins, rank):
-    """The ``rank``-th smallest value, from the flagged bins gathered and sorted at the front of ``values``."""
-    seen = 0  # values in all bins before b
-    gathered = 0  # values of flagged bins before b
-    for b in range(bins.shape[0]):
+    # read the ranks from the gathered values, again in one pass over the bins
+    j = 0
+    seen = 0  # values in the bins before b
+    before = 0  # gathered values (of flagged bins) before b
+    for b in range(n_bins):
         flagged = bins[b] < 0
         count = -bins[b] - 1 if flagged else bins[b]
-        if rank < seen + count:
-            return values[gathered + rank - seen]
+        while j < 2 * n_q and _rank(quantiles, j, m) < seen + count:
+            value = values[before + _rank(quantiles, j, m) - seen]
+            i = j // 2
+            if j % 2 == 0:
+                out[i] = value
+            else:  # interpolate between order statistics k and k + 1
+                position = quantiles[i] * (m - 1)
+                out[i] = out[i] + (value - out[i]) * (position - math.floor(position))
+            j += 1
         seen += count
         if flagged:
-            gathered += count
-    return math.nan
+            before += count
 
 
 @kernel
