@@ -15,7 +15,7 @@ from lawnsim._kernels.schedule import next_opening, window_end
 from lawnsim.growth import (
     DAY_S, Grass, Schedule, grow, growth_potential, hours_for_share, hours_summary, parse_days, steady_state,
 )
-from lawnsim.strategies import STRATEGIES, Strategy, register
+from lawnsim.strategies import Strategy
 
 HOUR = 3600.0
 RING = GroundMap(free=np.array([[1, 1, 1, 1, 1], [1, 0, 0, 0, 1], [1, 0, 0, 0, 1], [1, 0, 0, 0, 1], [1, 1, 1, 1, 1]],
@@ -25,11 +25,9 @@ LOOP = np.array([(0.5, 0.5), (4.5, 0.5), (4.5, 4.5), (0.5, 4.5), (0.5, 0.5)])  #
 
 @pytest.fixture(scope="module")
 def loop_strategy():
-    """A route strategy that drives the ring's centre line round and round."""
-    name = "test-ring-loop"
-    if name not in STRATEGIES:
-        register(Strategy(name, "the centre line of the test ring, forever", rule="route", plan=lambda g, s: LOOP))
-    return name
+    """A route strategy that drives the ring's centre line round and round (not registered: the
+    registry's strategies are what compare_strategies compares)."""
+    return Strategy("test-ring-loop", "the centre line of the test ring, forever", rule="route", plan=lambda g, s: LOOP)
 
 
 def _expected_height(h0, g_per_day, cap, t):
@@ -456,3 +454,49 @@ def test_cli_grow_stops_within_a_second_on_ctrl_c(maps_dir, small_house):
     assert process.returncode == 130, err
     assert err == "lawnsim: interrupted\n"
     assert waited < 2.0  # the call waits up to 1 s for the kernel's threads to stop
+
+
+# -- figures ----------------------------------------------------------------------------------------
+
+
+def test_growth_figures_draw_on_the_axes_given_and_return_them(small_house):
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import AbstractMovieWriter, FuncAnimation
+
+    from lawnsim.growth_plots import animate_heights, plot_height_distribution, plot_height_map, plot_share_within
+
+    class Recorder(AbstractMovieWriter):
+        """Keeps what the animated height map shows at every frame (writes no file)."""
+
+        def setup(self, fig, outfile, dpi=None):
+            self.fig, self.frames = fig, []
+
+        def grab_frame(self, **savefig_kwargs):
+            ax = self.fig.axes[3]
+            self.frames.append((ax.get_images()[-1].get_array().filled(np.nan), ax.get_title()))
+
+        def finish(self):
+            pass
+
+    result = grow(small_house, 2 * DAY_S, schedule=Schedule(4, days="mon"), runs=2, seed=1, progress=False,
+                  sample_every_s=3 * HOUR, frame_times_s=[0, DAY_S, 2 * DAY_S])
+    fig, axes = plt.subplots(2, 2)
+    try:
+        assert plot_height_map(small_house, result.max_height_mm[1], ax=axes[0, 0], colorbar=False) is axes[0, 0]
+        assert plot_height_distribution(result.samples, run=1, ax=axes[0, 1]) is axes[0, 1]
+        assert len(axes[0, 1].patches) == 1  # one mowing window (Monday, day 0) in the two days shown
+        assert plot_share_within(result.samples, ax=axes[1, 0]) is axes[1, 0]
+        animation = animate_heights(result, run=1, ax=axes[1, 1])
+        assert isinstance(animation, FuncAnimation)
+        recorder = Recorder()
+        animation.save("unused.gif", writer=recorder)
+        assert [title for _, title in recorder.frames] == [f"small_house: grass height, day {d}, 00:00" for d in range(3)]
+        for (shown, _), frame in zip(recorder.frames, result.frames_mm[1]):
+            np.testing.assert_array_equal(shown, frame)
+        with pytest.raises(ValueError, match="run must lie in"):
+            animate_heights(result, run=2)
+    finally:
+        plt.close("all")
+    few = grow(small_house, DAY_S, schedule=Schedule(4), progress=False, frame_times_s=[DAY_S])
+    with pytest.raises(ValueError, match="fewer than two height maps"):
+        animate_heights(few)
