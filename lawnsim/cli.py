@@ -327,8 +327,8 @@ def _grow(args) -> int:
         if args.table is not None:
             write_table(table, args.table, sort_by=["run"])
         if args.json:
-            runs = [{k: _plain(v) for k, v in row.items()}
-                    for row in table[["run", "seed", "hours_per_day", "hours_low", "achieved"]].to_dict(orient="records")]
+            columns = ["run", "seed", "hours_per_day", "hours_low", "achieved"]
+            runs = [{k: _plain(v) for k, v in row.items()} for row in table[columns].to_dict(orient="records")]
             print(json.dumps({"map": str(args.map), "share": args.find_hours, "master_seed": table.attrs["master_seed"],
                               "runs": runs, "summary": {k: _plain(v) for k, v in summary.items()}}))
             return 0

@@ -490,7 +490,8 @@ def test_growth_figures_draw_on_the_axes_given_and_return_them(small_house):
         assert isinstance(animation, FuncAnimation)
         recorder = Recorder()
         animation.save("unused.gif", writer=recorder)
-        assert [title for _, title in recorder.frames] == [f"small_house: grass height, day {d}, 00:00" for d in range(3)]
+        titles = [title for _, title in recorder.frames]
+        assert titles == [f"small_house: grass height, day {d}, 00:00" for d in range(3)]
         for (shown, _), frame in zip(recorder.frames, result.frames_mm[1]):
             np.testing.assert_array_equal(shown, frame)
         with pytest.raises(ValueError, match="run must lie in"):
