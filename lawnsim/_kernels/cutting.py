@@ -24,6 +24,9 @@ from __future__ import annotations
 import math
 from collections import namedtuple
 
+from numba.core import types
+from numba.extending import overload
+
 from . import kernel
 from .grid import entered_square
 from .growth import base_height, flush_samples, record_cut, take_sample
@@ -299,13 +302,37 @@ def cut_capsule_passes(lawn, n, tally, seg, r):
             return
 
 
-@kernel
 def cut_move(ground, motion, machine, tally, seg):
-    """Record the cuts of one straight move: the disc, or the point cutter of the motion; in a growth
-    run (``tally.sward`` records), the disc cutter's every pass."""
-    if tally.sward.last.shape[0] > 0:
-        cut_capsule_passes(ground.lawn, machine.n, tally, seg, machine.radius)
-    elif machine.radius > 0.0:
+    """Record the cuts of one straight move (called from compiled kernels only).
+
+    Which recorder runs is decided when the calling kernel is compiled, from the type of
+    ``tally.sward``: ``None`` (no growth recorded) gives :func:`cut_first` — first cuts, the
+    disc or the point cutter of the motion — and a :data:`lawnsim._kernels.records.Sward`
+    gives :func:`cut_every_pass`. So a walk that records no growth compiles none of the
+    growth code (which would double its compile time), and a growth run compiles a walk of
+    its own.
+    """
+    raise TypeError("cut_move is called from compiled kernels only")
+
+
+@overload(cut_move)
+def _cut_move(ground, motion, machine, tally, seg):
+    sward = tally.types[tally.fields.index("sward")]
+    if isinstance(sward, types.NoneType):
+        return lambda ground, motion, machine, tally, seg: cut_first(ground, motion, machine, tally, seg)
+    return lambda ground, motion, machine, tally, seg: cut_every_pass(ground, machine, tally, seg)
+
+
+@kernel
+def cut_every_pass(ground, machine, tally, seg):
+    """The cuts of one straight move in a growth run: the disc cutter's every pass."""
+    cut_capsule_passes(ground.lawn, machine.n, tally, seg, machine.radius)
+
+
+@kernel
+def cut_first(ground, motion, machine, tally, seg):
+    """Record the first cuts of one straight move: the disc, or the point cutter of the motion."""
+    if machine.radius > 0.0:
         cut_capsule(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
     elif motion.exact:
         cut_path_pixels(ground.lawn, machine.n, tally, seg, motion.v, False)

@@ -22,11 +22,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-from numba import njit
-
 from . import kernel
-from .records import Growth, Sward
 
 DAY = 86400.0  # [s]
 
@@ -309,13 +305,3 @@ def close_sward(lawn, n, cut_map, sward, t_end):
             if lawn[py // n, px // n]:
                 record_cut(sward, px, py, base_height(sward.growth, cut_map[py, px]), t_end)
 
-
-@njit(cache=True)
-def empty_sward():
-    """A :data:`lawnsim._kernels.records.Sward` that records nothing, built inside a kernel (the
-    same types as :data:`lawnsim._kernels.records.NO_SWARD`)."""
-    none1 = np.empty(0, dtype=np.float64)
-    none2 = np.empty((0, 0), dtype=np.float64)
-    return Sward(Growth(none1, none1, 0.0, 0.0, 0.0), none2, none2, 0.0, none2, none2, none1, none1, none1,
-                 np.empty(0, dtype=np.int64), none1, none1, none2, none2, np.empty((0, 0, 0), dtype=np.float64),
-                 none1, np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64))

@@ -49,8 +49,9 @@ Tally
     phase; ``trace`` float64 (T, 2) [cells] and ``trace_t`` (T,) [s] (empty: no trace);
     ``path`` float64 (P, 2): scratch for the way home; ``final`` float64 (2,): the last
     position; ``stop`` uint8 (1,): set to 1 from another thread to interrupt the run;
-    ``sward`` the grass-growth recorder (:data:`Sward`; :data:`NO_SWARD`, its default, records
-    nothing).
+    ``sward`` the grass-growth recorder (:data:`Sward`), or ``None`` (:data:`NO_SWARD`, the
+    default) to record first cuts only — a different type, so that a walk without growth
+    compiles none of the growth code.
 Schedule
     The mowing timer (:mod:`lawnsim._kernels.schedule`): ``on`` (False: the mower mows
     whenever the run has time, as without a timer); ``start`` [s after midnight] and
@@ -63,9 +64,9 @@ Growth
     height, ``h_max`` the cap, ``h_start`` the height at ``t = 0`` of every pixel [mm].
 Sward
     What a growth run records: ``growth`` (:data:`Growth`); ``last`` float64 (rows*n,
-    cols*n), each pixel's last-cut time [s] (0 until cut), shape (0, 0) to record no
-    growth; ``key`` float64 (rows*n, cols*n), ``G(last) - base`` (the growth to the last
-    cut minus the height then, so that the height at ``t`` is ``min(h_max, G(t) - key)``),
+    cols*n), each pixel's last-cut time [s] (0 until cut); ``key`` float64 (rows*n,
+    cols*n), ``G(last) - base`` (the growth to the last cut minus the height then, so that
+    the height at ``t`` is ``min(h_max, G(t) - key)``),
     NaN off the lawn; ``window`` [s], the start of the window (to the end of the run) of the
     per-pixel ``area`` [mm s] (the time-integral of the height) and ``peak`` [mm] (its
     maximum), both float64 (rows*n, cols*n); ``sample_t`` float64 (S,) sorted sample
@@ -106,18 +107,7 @@ Sward = namedtuple(
               "top", "above", "quant", "maps", "scratch", "bins", "next"]
 )
 
-
-def no_sward() -> Sward:
-    """A :data:`Sward` that records nothing (``last`` of shape (0, 0)); its fields have the types of
-    a recording one, so a kernel compiles once for both."""
-    none1 = np.empty(0, dtype=np.float64)
-    none2 = np.empty((0, 0), dtype=np.float64)
-    return Sward(Growth(none1, none1, 0.0, 0.0, 0.0), none2, none2, 0.0, none2, none2, none1, none1, none1,
-                 np.empty(0, dtype=np.int64), none1, none1, none2, none2, np.empty((0, 0, 0), dtype=np.float64),
-                 none1, np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64))
-
-
-NO_SWARD = no_sward()
+NO_SWARD = None  # Tally.sward of a run that records no growth
 NO_SCHEDULE = Schedule(False, 0.0, 0.0, 0)
 Tally = namedtuple(
     "Tally", ["cut_map", "first_cut", "cut_times", "counter", "events", "trace", "trace_t", "path", "final", "stop",

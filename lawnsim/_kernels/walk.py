@@ -43,7 +43,6 @@ from .records import (
     BACK, CHARGE, EVENTS_FULL, HOME, INTERRUPTED, MOW, N_CUT, N_EVENTS, N_TRACE, OK, PARKED, ROUTE, SPIRAL,
     TOO_MANY_MOVES, TRACE_FULL, TRAPPED, Schedule, Tally,
 )
-from .growth import empty_sward
 from .schedule import next_opening, window_end
 
 EPS = 1e-9  # [clock units] slack of the clock comparisons (exact motion's rounding); steps are integers
@@ -467,7 +466,7 @@ def batch_walk(ground, motion, machine, plan, seeds, checks, results):
             np.empty((path_rows, 2), dtype=np.float64),
             final[r],
             stop,
-            empty_sward(),
+            None,
         )
         status[r] = walk(ground, motion, machine, plan, tally, seeds[r], Schedule(False, 0.0, 0.0, 0))
         levels_and_checkpoints(tally.cut_times, tally.counter[N_CUT], checks, cut_at_checkpoint[r], time_at_level[r])
