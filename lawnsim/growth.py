@@ -51,7 +51,8 @@ from .battery import Battery, home_tree
 from .coverage import lawn_pixels
 from .defaults import DEFAULT_CUTTING_WIDTH, DEFAULT_N, MAX_REDRAWS, MOWER_SPEED
 from .inputs import (
-    call_kernel, check_memory, check_parameters, machine_record, motion_record, plan_record, trapped_error,
+    call_kernel, check_max_redraws, check_memory, check_parameters, machine_record, motion_record, plan_record,
+    trapped_error,
 )
 from .maps import GroundMap
 from .mower import mower_settings
@@ -421,7 +422,6 @@ def grow(
     frame_times_s=(),
     progress: bool = True,
     max_redraws: int = MAX_REDRAWS,
-    _hours=None,
 ) -> GrowthResult:
     """Simulate ``runs`` independent runs of grass growth and mowing, in parallel.
 
@@ -478,6 +478,15 @@ def grow(
     TrappedError
         If a run's mower is trapped.
     """
+    return _grow(ground, duration_s, schedule=schedule, grass=grass, runs=runs, seed=seed, seeds=seeds, n=n, v=v,
+                 strategy=strategy, cutting_width=cutting_width, battery=battery, sample_every_s=sample_every_s,
+                 thresholds_mm=thresholds_mm, quantiles=quantiles, window_start_s=window_start_s,
+                 frame_times_s=frame_times_s, progress=progress, max_redraws=max_redraws, hours=None)
+
+
+def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strategy, cutting_width, battery,
+          sample_every_s, thresholds_mm, quantiles, window_start_s, frame_times_s, progress, max_redraws, hours):
+    """:func:`grow`, with ``hours`` [h], one window length per run (``None``: the schedule's for every run)."""
     if not isinstance(schedule, Schedule):
         raise TypeError(f"schedule must be a lawnsim.growth.Schedule, got {type(schedule).__name__}")
     if not isinstance(grass, Grass):
@@ -517,7 +526,7 @@ def grow(
     window_start_s = _number("window_start_s", window_start_s, low=0.0)
     if window_start_s >= duration_s:
         raise ValueError(f"window_start_s must be < duration_s = {duration_s:g}, got {window_start_s:g}")
-    hours = np.full(runs, schedule.hours_per_day) if _hours is None else np.asarray(_hours, dtype=float)
+    hours = np.full(runs, schedule.hours_per_day) if hours is None else np.asarray(hours, dtype=float)
 
     rows, cols = ground.shape
     k = params.pixels_per_cell
@@ -533,7 +542,7 @@ def grow(
     )
     c = ground.cell_size
     grounds = Ground(ground.free, ground.free, c, ground.start[0] / c, ground.start[1] / c, home_tree(ground))
-    motion = motion_record(ground, params, _check_redraws(max_redraws))
+    motion = motion_record(ground, params, check_max_redraws(max_redraws))
     machine = machine_record(ground, params, model)
     plan = plan_record(ground, params, model)
     spec = GrowthSpec(window_start_s, all_t, thresholds, quantiles, snap)
@@ -565,12 +574,6 @@ def grow(
     events = [out.events[r, : out.counter[r, records.N_EVENTS]].copy() for r in range(runs)]
     return GrowthResult(table, mean_map, max_map, frames, frames_mm, events, out.final * c, ground, grass, schedule,
                         params.n, duration_s, window_start_s, seeds)
-
-
-def _check_redraws(max_redraws) -> int:
-    from .inputs import check_max_redraws
-
-    return check_max_redraws(max_redraws)
 
 
 def _times(name, values, duration_s) -> np.ndarray:
@@ -764,9 +767,17 @@ def hours_for_share(
     achieved = np.full(len(seeds), np.nan)
     evaluations = []
 
+    options = dict(n=DEFAULT_N, v=MOWER_SPEED, strategy="random", cutting_width=DEFAULT_CUTTING_WIDTH, battery=True,
+                   max_redraws=MAX_REDRAWS)
+    unknown = set(mower) - set(options)
+    if unknown:
+        raise TypeError(f"hours_for_share got an unexpected keyword argument {sorted(unknown)[0]!r}")
+    options.update(mower)
+
     def evaluate(hours):
-        result = grow(ground, duration_s, schedule=schedule, grass=grass, runs=len(seeds), seed=master,
-                      sample_every_s=sample_every_s, quantiles=(), progress=progress, _hours=hours, **mower)
+        result = _grow(ground, duration_s, schedule=schedule, grass=grass, runs=len(seeds), seed=master, seeds=None,
+                       sample_every_s=sample_every_s, thresholds_mm=(), quantiles=(), window_start_s=0.0,
+                       frame_times_s=(), progress=progress, hours=hours, **options)
         stats = steady_state(result.samples, burn_in_s)[statistic].to_numpy()
         evaluations.extend(zip(range(len(seeds)), hours.tolist(), stats.tolist()))
         return stats
