@@ -25,6 +25,10 @@ _EXPORTS = {  # public name -> the module that defines it
     "run_many": "experiments",
     "MemoryLimitError": "inputs",
     "TrappedError": "inputs",
+    "Grass": "growth",
+    "Schedule": "growth",
+    "grow": "growth",
+    "hours_for_share": "growth",
     "GroundMap": "maps",
     "MapError": "maps",
     "read_map": "maps",
@@ -41,10 +45,15 @@ _EXPORTS = {  # public name -> the module that defines it
     "plot_trace": "plotting",
     "plot_coverage": "plotting",
     "animate_trace": "plotting",
+    "plot_height_map": "growth_plots",
+    "plot_height_distribution": "growth_plots",
+    "plot_share_within": "growth_plots",
+    "animate_heights": "growth_plots",
 }
-_PLOTTING = ("plot_map", "plot_trace", "plot_coverage", "animate_trace")
-_SUBMODULES = ("analysis", "body", "coverage", "driving", "edges", "files", "geometry", "planning", "plotting", "report",
-               "strategies", "sweep", "theory")
+_PLOTTING = ("plot_map", "plot_trace", "plot_coverage", "animate_trace",
+             "plot_height_map", "plot_height_distribution", "plot_share_within", "animate_heights")
+_SUBMODULES = ("analysis", "body", "coverage", "driving", "edges", "files", "geometry", "growth", "growth_plots",
+               "planning", "plotting", "report", "strategies", "sweep", "theory")
 
 __all__ = sorted(name for name in _EXPORTS if name not in _PLOTTING)
 

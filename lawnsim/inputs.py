@@ -362,7 +362,7 @@ class _KernelThread:
 _KERNEL_THREADS = threading.local()
 
 
-def call_kernel(kernel, *args, stop: np.ndarray):
+def call_kernel(kernel, *args, stop: np.ndarray, poll=None):
     """Call ``kernel(*args)`` in the kernels' worker thread and return what it returns.
 
     The kernel must release the GIL (``nogil=True``) and look at ``stop`` (a uint8 array of
@@ -370,7 +370,9 @@ def call_kernel(kernel, *args, stop: np.ndarray):
     number of numba threads (``numba.set_num_threads`` is per thread). On Ctrl-C the call
     sets ``stop[0] = 1``, waits up to :data:`STOP_WAIT_S` for the kernel to return and raises
     ``KeyboardInterrupt``. A ``MemoryError`` inside the kernel comes out as
-    :class:`MemoryLimitError`. Calls from several threads run side by side.
+    :class:`MemoryLimitError`. Calls from several threads run side by side. ``poll``, if
+    given, is called every 50 ms while the kernel runs (a progress bar reading a counter the
+    kernel writes).
     """
     import numba
 
@@ -381,7 +383,8 @@ def call_kernel(kernel, *args, stop: np.ndarray):
     worker.jobs.put(job)
     try:
         while not job["done"].wait(0.05):
-            pass
+            if poll is not None:
+                poll()
     except KeyboardInterrupt:
         stop[0] = 1
         job["done"].wait(STOP_WAIT_S)

@@ -40,6 +40,9 @@ TABLES = {  # table in data/ -> the notebook that writes it (data/README.md docu
     "exact_vs_stepped.parquet": "07-realistic-mower.ipynb",
     "real_garden_runs.parquet": "10-real-garden.ipynb",
     "real_garden_summary.csv": "10-real-garden.ipynb",
+    **{f"growth_{name}.csv": "09-grass-growth.ipynb"
+       for name in ("month", "days", "hours", "variants", "workload", "season")},
+    "growth_pixels.parquet": "09-grass-growth.ipynb",
 }
 NBVAL_TIMEOUT_S = 900
 KERNEL_ENVIRONMENT = {  # as scripts/run_notebooks.py runs them

@@ -25,6 +25,12 @@ walk
 space
     Grids of the mower's centre: Dijkstra's shortest-path tree, the squared distance
     transform behind a body's configuration space (:mod:`lawnsim.body`).
+schedule
+    The mowing timer: when the daily windows open and close (the walk's ``PARKED`` phase).
+growth
+    Grass growth: heights from last-cut times, their integrals, samples of the lawn.
+weeks
+    Multi-week grass-growth runs in parallel.
 
 Kernels that neither allocate nor return arrays are compiled with numba's NRT
 (reference counting) switched off (:data:`kernel`): numba otherwise increments and

@@ -7,8 +7,10 @@ with a charging station, stepped or exact motion. Its loop is the battery cycle:
 
 a session (the start, then each departure from the station) may open with the edge pass
 (``EDGE``, a route along the lawn's boundary, :data:`Plan.edge`; then MOW, or BACK for a
-route strategy with a battery), and each pass of the loop asks the motion for one move of
-the current phase:
+route strategy with a battery); under a mowing timer (:mod:`lawnsim._kernels.schedule`)
+the mower is ``PARKED`` at the station between the daily windows (``MOW -> HOME -> CHARGE
+-> PARKED -> MOW`` when a window closes); and each pass of the loop asks the motion for one
+move of the current phase:
 
 - stepped motion (``docs/model.md``, "Motion"): a move is one step of ``v*dt``, so the
   clock counts steps and a pixel is cut at the time ``i*dt`` of the step that reaches it;
@@ -45,12 +47,14 @@ from .moves import (
 )
 from .paths import advance, plan_home, way_back
 from .records import (
-    BACK, CHARGE, EDGE, EVENTS_FULL, HOME, INTERRUPTED, MOW, N_CUT, N_EVENTS, N_TRACE, OK, ROUTE, SPIRAL, TOO_MANY_MOVES,
-    TRACE_FULL, TRAPPED, Tally,
+    BACK, CHARGE, EDGE, EVENTS_FULL, HOME, INTERRUPTED, MOW, N_CUT, N_EVENTS, N_TRACE, OK, PARKED, ROUTE, SPIRAL,
+    TOO_MANY_MOVES, TRACE_FULL, TRAPPED, NO_SCHEDULE, Tally,
 )
+from .schedule import next_opening, window_end
 
 EPS = 1e-9  # [clock units] slack of the clock comparisons (exact motion's rounding); steps are integers
 POLL_EVERY = 4096  # moves between two looks at Tally.stop
+CLOCK_SLACK = 1e-12  # relative slack of a timed run's clock comparisons (about 4500 ulps)
 
 Checks = namedtuple("Checks", ["checkpoint_s", "level_pixels"])
 """What a batch run reports: coverage counts at the times ``checkpoint_s`` [s] (sorted), and the
@@ -464,7 +468,7 @@ def after_edge(ground, motion, plan, tally, state, drive, battery, resume_x, res
 
 
 @entry
-def walk(ground, motion, machine, plan, behaviour, tally, seed):
+def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     """Run one mower from the station for the whole run; fill ``tally``.
 
     Parameters
@@ -475,6 +479,12 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed):
         any of the driving code.
     seed : int
         Seed of numba's MT19937 for this run.
+    schedule : Schedule
+        The mowing timer (exact motion only; ``NO_SCHEDULE``: mow all the time). Outside its
+        windows the mower is ``PARKED`` at the station: when a window closes it stops
+        mowing (or its edge pass), drives home (cutting on the way), charges what it used and
+        parks until the next window opens; a route strategy's drive back finishes its leg
+        first. Each departure from the station, after charging or parking, opens a session.
 
     Returns
     -------
@@ -492,7 +502,13 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed):
     end = motion.duration if motion.exact else float(motion.steps)
     state = State(ground.x0, ground.y0, 1.0, 0.0, 0.0)
     record_position(motion, tally, state)
-    cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0))
+    scheduled = schedule.on
+    # a timer's runs last weeks: their clock compares with a slack relative to the run's length, above its
+    # rounding (one ulp of 2.4e6 s, four weeks, is 4.7e-10 s; of 1.8e7 s, 30 weeks, 3.7e-9 s > EPS)
+    slack = EPS + CLOCK_SLACK * end if scheduled else EPS
+    closes = window_end(schedule, 0.0) if scheduled else math.inf  # [s] the mowing window closes
+    if closes >= 0.0:  # (a parked mower's blade does not turn)
+        cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0))
     ux, uy = random_direction()
     state = State(state.x, state.y, ux, uy, 0.0)
     drive = Drive(1, 0, plan.code == SPIRAL, ground.x0, ground.y0, 0.0, 0, 0.0)
@@ -500,17 +516,22 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed):
     session = 0
     edge_index = 1  # the edge pass starts at the station, its waypoint 0
     phase = EDGE if edge_due(plan, session) else MOW
+    opens = 0.0  # [s] the next mowing window opens (PARKED)
+    if closes < 0.0:
+        phase = PARKED
+        opens = next_opening(schedule, 0.0)
     record_event(tally, 0.0, phase)
     battery = machine.run > 0.0
     used = 0.0  # [clock] cutting since the last charge
     charge_left = 0.0
+    charge_due = machine.charge  # [clock] to charge at the station after the trip home
     n_path = 0
     target = 0
     resume_x = state.x
     resume_y = state.y
     moves = 0
     status = OK
-    while end - state.clock > EPS:
+    while end - state.clock > slack:
         moves += 1
         if moves % POLL_EVERY == 0 and tally.stop[0] != 0:
             status = INTERRUPTED
@@ -518,8 +539,22 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed):
         if motion.exact and moves > motion.max_moves:
             status = TOO_MANY_MOVES
             break
-        if phase == MOW or phase == EDGE:  # cutting on the battery
+        cutting = phase == MOW or phase == EDGE  # on the battery
+        if cutting and scheduled and closes - state.clock <= slack:  # the window has closed: home, to park
+            charge_due = machine.charge * min(1.0, used / machine.run) if battery else 0.0
+            used = 0.0
+            if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
+                resume_x = state.x
+                resume_y = state.y
+            n_path = plan_home(ground, tally, state.x, state.y)
+            target = 0
+            phase = HOME if n_path > 0 else PARKED  # (no way home: parks where it is)
+            opens = next_opening(schedule, state.clock)
+            record_event(tally, state.clock, phase)
+        elif cutting:
             t_end = end if not battery else min(end, state.clock + machine.run - used)
+            if scheduled:
+                t_end = min(t_end, closes)
             before = state.clock
             if phase == MOW:
                 status, state, drive, wander = mow(ground, motion, machine, plan, behaviour, tally, state, drive,
@@ -529,8 +564,9 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed):
             else:
                 state, edge_index = edge_move(ground, motion, machine, plan, tally, state, edge_index, t_end)
             used += state.clock - before
-            if battery and used >= machine.run - EPS and end - state.clock > EPS:
+            if battery and used >= machine.run - slack and end - state.clock > slack:
                 used = 0.0
+                charge_due = machine.charge
                 n_path = plan_home(ground, tally, state.x, state.y)
                 if n_path > 0:
                     if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
@@ -539,23 +575,34 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed):
                     phase = HOME
                     target = 0
                     record_event(tally, seconds(motion, state.clock), HOME)
-            elif phase == EDGE and edge_index >= plan.edge.shape[0] and end - state.clock > EPS:  # the pass is done
+            elif phase == EDGE and edge_index >= plan.edge.shape[0] and end - state.clock > slack:  # the pass is done
                 phase, n_path, state, drive = after_edge(ground, motion, plan, tally, state, drive, battery,
                                                          resume_x, resume_y)
                 target = 0
         elif phase == HOME or phase == BACK:
             state, target = follow(ground, motion, machine, tally, state, n_path, target)
-            if target >= n_path and end - state.clock > EPS:
+            if target >= n_path and end - state.clock > slack:
                 if phase == HOME:
                     phase = CHARGE
-                    charge_left = machine.charge
+                    charge_left = charge_due
                     record_event(tally, seconds(motion, state.clock), CHARGE)
                 else:
                     phase = MOW
                     record_event(tally, seconds(motion, state.clock), MOW)
+        elif phase == PARKED:  # until the next window opens; then leave as from charging
+            state = State(state.x, state.y, state.ux, state.uy, min(end, opens))
+            record_position(motion, tally, state)
+            phase = CHARGE
+            charge_left = 0.0
         else:
             state, charge_left = charge(motion, tally, state, charge_left, end)
-        if phase == CHARGE and charge_left <= EPS and end - state.clock > EPS:  # charged: leave
+        if phase == CHARGE and charge_left <= slack and end - state.clock > slack and scheduled:
+            closes = window_end(schedule, state.clock)
+            if closes < 0.0:  # charged outside the window: park
+                phase = PARKED
+                opens = next_opening(schedule, state.clock)
+                record_event(tally, state.clock, PARKED)
+        if phase == CHARGE and charge_left <= slack and end - state.clock > slack:  # charged: leave
             session += 1
             if edge_due(plan, session):  # the edge pass first
                 phase = EDGE
@@ -638,6 +685,7 @@ def batch_walk(ground, motion, machine, plan, behaviour, seeds, checks, results)
             np.empty((path_rows, 2), dtype=np.float64),
             final[r],
             stop,
+            None,
         )
-        status[r] = walk(ground, motion, machine, plan, behaviour, tally, seeds[r])
+        status[r] = walk(ground, motion, machine, plan, behaviour, tally, seeds[r], NO_SCHEDULE)
         levels_and_checkpoints(tally.cut_times, tally.counter[N_CUT], checks, cut_at_checkpoint[r], time_at_level[r])
