@@ -43,7 +43,7 @@ _EXPORTS = {  # public name -> the module that defines it
     "animate_trace": "plotting",
 }
 _PLOTTING = ("plot_map", "plot_trace", "plot_coverage", "animate_trace")
-_SUBMODULES = ("analysis", "body", "coverage", "driving", "edges", "files", "geometry", "planning", "plotting", "report",
+_SUBMODULES = ("analysis", "body", "coverage", "driving", "edges", "files", "geometry", "mowers", "planning", "plotting", "report",
                "strategies", "sweep", "theory")
 
 __all__ = sorted(name for name in _EXPORTS if name not in _PLOTTING)

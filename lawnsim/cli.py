@@ -300,6 +300,7 @@ def _add_run_options(cmd, *, default_hours: float, default_runs: int, default_mo
         "after it (a session starts at each departure from the station; default 0: never)",
     )
     _add_driving_options(cmd)
+    _add_mower_option(cmd)
     cmd.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
 
@@ -331,6 +332,62 @@ def _add_driving_options(cmd) -> None:
     group.add_argument("--turn-speed", type=_positive("deg/s"), metavar="DEG_PER_S",
                        help="rotation speed [deg/s] of turns at bounces and random turns, which then take time "
                        "standing still (default: instant)")
+
+
+def _add_mower_option(cmd) -> None:
+    from .mowers import PRESETS
+
+    cmd.add_argument(
+        "--mower", choices=list(PRESETS), metavar="NAME",
+        help=f"a real mower's options, each with its source (lawnsim.mowers; {', '.join(PRESETS)}): cutter, body, "
+        "speed, battery, bounce, turning speed, motion noise, edge pass, exact motion and --n 10; an option given "
+        "on the command line overrides the preset's",
+    )
+
+
+# the CLI's options a preset sets (their dests are the library's names; --dt/--exact give dt)
+_PRESET_DESTS = ("n", "v", "cutting_model", "cutting_width", "battery", "body_radius", "edge_every", "bounce",
+                 "bounce_jitter", "turn_range", "turn_rate", "curvature", "heading_noise", "slip", "turn_speed")
+
+
+def _apply_mower(parser, argv: list[str], args) -> None:
+    """Fill in the options of ``--mower NAME`` that the command line does not give itself.
+
+    An option typed on the command line (in any spelling argparse accepts) overrides the
+    preset's; the preset's options that go only with one so overridden are dropped with it
+    (:func:`lawnsim.mowers.merge_options`), and ``simulate --strategy boustrophedon`` (a planned
+    route) takes none of the preset's driving options."""
+    from .mowers import get_preset
+
+    preset = get_preset(args.mower)
+    sub = next(action.choices[args.command] for action in parser._actions
+               if isinstance(action, argparse._SubParsersAction))
+    given = _given_dests(sub, argv[argv.index(args.command) + 1:])
+    overrides = {name: getattr(args, name) for name in _PRESET_DESTS if name in given}
+    if "dt" in given or "exact" in given:
+        overrides["dt"] = None if args.exact else args.dt
+    merged = preset.options(strategy=getattr(args, "strategy", None), **overrides)
+    for name in _PRESET_DESTS:
+        setattr(args, name, merged.get(name, sub.get_default(name)))
+    args.exact = merged["dt"] is None
+    if not args.exact:
+        args.dt = merged["dt"]
+    args.mower_preset = preset
+
+
+def _given_dests(sub, argv: list[str]) -> set[str]:
+    """The dests of the options on ``argv``: ``sub`` parses it again with every default suppressed."""
+    saved = [(action, action.default) for action in sub._actions]
+    saved_defaults = dict(sub._defaults)
+    try:
+        for action, _ in saved:
+            action.default = argparse.SUPPRESS
+        sub._defaults.clear()
+        return set(vars(sub.parse_args(argv)))
+    finally:
+        for action, default in saved:
+            action.default = default
+        sub._defaults.update(saved_defaults)
 
 
 def _any_number(unit: str):
@@ -643,6 +700,7 @@ def _simulate(args) -> str:
         "width_m": ground.width,
         "height_m": ground.height,
         "lawn_area_m2": ground.lawn_area,
+        "mower": args.mower,
         "strategy": args.strategy,
         "cutting_model": args.cutting_model,
         "cutting_width": None if args.cutting_model == "point" else float(final["cutting_width"].iloc[0]),
@@ -673,7 +731,9 @@ def _simulate(args) -> str:
 
         last = simulate(ground, duration_s, seed=summary["seeds"][-1], **model)
         summary["plots"] = [str(p) for p in _write_plots(last, args.plot)]
-    return json.dumps(summary) if args.json else _text_report({**summary, "driving_label": _driving_settings(args).label()})
+    title = args.mower_preset.title if args.mower is not None else None
+    return json.dumps(summary) if args.json else _text_report(
+        {**summary, "driving_label": _driving_settings(args).label(), "mower_title": title})
 
 
 def _compare(args) -> str:
@@ -689,9 +749,15 @@ def _compare(args) -> str:
             raise UsageError(f"--strategies {stepped[0]}: the {stepped[0]} strategy needs a time step: "
                              "use --dt, not --exact")
         if stepped:  # the default list: leave them out, and say so
-            print(f"lawnsim: note: --exact leaves out {', '.join(stepped)} (needs a time step, --dt)",
+            exact = f"--mower {args.mower} (exact motion)" if args.mower is not None else "--exact"
+            print(f"lawnsim: note: {exact} leaves out {', '.join(stepped)} (needs a time step, --dt)",
                   file=sys.stderr)
     options = _mower_options(args)
+    if strategies is None and args.mower is not None and not _driving_settings(args).is_default:
+        routes = [name for name, s in STRATEGIES.items() if s.plan is not None]
+        print(f"lawnsim: note: --mower {args.mower} drives with its bounce rule and motion noise, which leaves out "
+              f"{', '.join(routes)} (a planned route takes no driving options; give --strategies to choose)",
+              file=sys.stderr)
     tables = [
         compare_strategies(ground, duration_s, strategies=strategies, runs=args.runs, seed=args.seed,
                            progress=not args.json and sys.stderr.isatty(), **options)
@@ -701,14 +767,19 @@ def _compare(args) -> str:
     import pandas as pd
 
     table = pd.concat(tables, ignore_index=True)
+    if args.mower is not None:
+        table = args.mower_preset.tag(table)
     if args.json:
         return table.replace({np.inf: None}).to_json(orient="records")
     width = table["swath_m"].iloc[0]
     motion = "exact motion" if args.exact else f"dt {args.dt:g} s"
     driving = _driving_settings(args).label()
-    header = (f"{args.cutting_model} cutter {width:g} m wide, v {args.v:g} m/s, {motion}, n {table['n'].iloc[0]}, "
+    header = ((f"{args.mower_preset.title} (--mower {args.mower}): " if args.mower is not None else "")
+              + f"{args.cutting_model} cutter {width:g} m wide, v {args.v:g} m/s, {motion}, n {table['n'].iloc[0]}, "
               f"{duration_s / 3600:g} h runs, master seed {table['master_seed'].iloc[0]}"
               + ("" if args.battery is None else f", battery {args.battery.label()}")
+              + (f", body radius {args.body_radius:g} m" if args.body_radius else "")
+              + (f", edge pass every {args.edge_every} session(s)" if args.edge_every else "")
               + ("" if not driving else f", {driving}"))
     shown = table.assign(
         t90_h=table["time_to_90_mean_s"] / 3600,
@@ -930,8 +1001,11 @@ def _main(argv: list[str]) -> int:
     command = None
     try:
         parser = build_parser()
-        args = parser.parse_args(_join_negative_values(parser, argv))
+        joined = _join_negative_values(parser, argv)
+        args = parser.parse_args(joined)
         command = args.command
+        if getattr(args, "mower", None) is not None:
+            _apply_mower(parser, joined, args)
         text = args.handler(args)
     except (UsageError, MapError) as err:  # a map's message names its file: leave it as it is
         return _error(_one_line(err))
@@ -1045,6 +1119,8 @@ def _clock(seconds: float) -> str:
 def _text_report(s: dict) -> str:
     lines = [
         f"map       {s['map']}: {s['width_m']} x {s['height_m']} m, {s['lawn_area_m2']} m² of lawn",
+        *([f"mower     {s['mower_title']} (--mower {s['mower']}; options given on the command line override it)"]
+          if s.get("mower") else []),
         f"model     {s['strategy']}, v {s['v']:g} m/s, "
         + ("exact motion" if s["dt"] is None else f"dt {s['dt']:g} s")
         + f", n {s['n']} pixels/m, "

@@ -10,7 +10,10 @@ the end the tasks are assembled into two tables (Parquet):
 ``runs.parquet``
     One row per (point, run): ``point``, the grid's label columns, the point's
     options (``map, strategy, cutting_model, cutting_width, battery_run_min,
-    battery_charge_min, motion, dt, n, v, duration_s``, as in ``run_many``),
+    battery_charge_min, motion, dt, n, v, duration_s``, as in ``run_many``;
+    after ``battery_charge_min`` the columns of the body, edge-pass and driving
+    options, when some point sets one off its default, filled on every row:
+    the option's value, or its default where a point leaves it),
     ``master_seed``, ``run``, ``seed``, ``coverage`` and ``cut_pixels`` at
     ``duration_s``, and one ``time_to_<level>_s`` per level.
 ``curves.parquet`` (only when checkpoints are asked for)
@@ -97,7 +100,11 @@ TASK_SECONDS = 1.0  # target duration of one task [s]
 # 350 ns), or per 0.1 s of simulated time for exact motion (point 21 ns, disc 41 ns, greedy
 # 100 ns). Only task sizes depend on it, never a number; a task may take 0.5-3x the target.
 SECONDS_PER_STEP = {"point": 1.5e-8, "disc": 3.5e-7, "exact": 4.0e-8}
-RUN_OPTIONS = ("dt", "n", "v", "strategy", "cutting_model", "cutting_width", "battery", "max_redraws")
+# the realistic mower's later options (body, edge pass, driving): in the spec's digest and as table columns only
+# where a point sets them off their defaults, so that the sweeps and tables without them stay what they were
+MOWER_OPTIONS = ("body_radius", "edge_every", "bounce", "bounce_jitter", "turn_range", "turn_rate", "curvature",
+                 "heading_noise", "slip", "turn_speed")
+RUN_OPTIONS = ("dt", "n", "v", "strategy", "cutting_model", "cutting_width", "battery", "max_redraws", *MOWER_OPTIONS)
 POINT_OPTIONS = (*RUN_OPTIONS, "duration_s", "checkpoints_s", "runs")
 # run_many's per-point columns (the same on every row of a batch), in its order
 POINT_COLUMNS = (
@@ -151,6 +158,16 @@ class SweepSpec:
     points: tuple
     levels: tuple
     label_columns: tuple
+
+    @functools.cached_property
+    def option_columns(self) -> tuple:
+        """The runs table's columns of the options in :data:`MOWER_OPTIONS` that some point sets off their
+        default (as :func:`run_many` names them), in run_many's order; none when no point does."""
+        names = {}
+        for point in self.points:
+            names.update(dict.fromkeys(_mower_columns(point.options)))
+        order = list(_OPTION_COLUMN_ORDER)
+        return tuple(sorted((c for c in names if c not in self.label_columns), key=order.index))
 
     @property
     def has_curves(self) -> bool:
@@ -333,6 +350,8 @@ def _option(key: str, value, where: str):
         if isinstance(value, Battery):
             return value
         raise SweepSpecError(f"{where}: expected a lawnsim.Battery, True/False or None, got {value!r}")
+    if key in MOWER_OPTIONS:
+        return _mower_option(key, value, where)
     if key == "checkpoints_s":
         if isinstance(value, dict):
             unknown = [k for k in value if k not in ("every", "until")]
@@ -347,6 +366,64 @@ def _option(key: str, value, where: str):
     raise SweepSpecError(f"{where}: unknown option")  # pragma: no cover - keys are checked before
 
 
+def _mower_option(key: str, value, where: str):
+    """Check and normalise one of :data:`MOWER_OPTIONS` (turn_range -> a pair of floats, slip -> Slip)."""
+    from .driving import BOUNCE_RULES, Slip
+
+    if key == "body_radius":
+        return _number(value, where, low=0.0)
+    if key == "edge_every":
+        return _whole(value, where, 0)
+    if key == "bounce":
+        if value not in BOUNCE_RULES:
+            raise SweepSpecError(f"{where}: bounce is one of {', '.join(BOUNCE_RULES)}, got {value!r}")
+        return value
+    if key in ("bounce_jitter", "turn_speed"):
+        return None if value is None else _number(value, where, low=0.0)
+    if key in ("turn_rate", "heading_noise"):
+        return _number(value, where, low=0.0)
+    if key == "curvature":
+        return _number(value, where, low=-math.inf)
+    if key == "turn_range":
+        if value is None:
+            return None
+        if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 2:
+            raise SweepSpecError(f"{where}: expected a pair [lo, hi] of degrees, got {value!r}")
+        return tuple(_number(v, where, low=0.0) for v in value)
+    if value is None or isinstance(value, Slip):  # slip
+        return value
+    try:
+        if isinstance(value, str):
+            return Slip.parse(value)
+        if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 3:
+            raise ValueError(f"expected [rate_per_m, length_m, factor], got {value!r}")
+        return Slip(*(_number(v, where, low=0.0) for v in value))
+    except ValueError as err:
+        raise SweepSpecError(f"{where}: {err}") from None
+
+
+_OPTION_COLUMN_ORDER = (  # run_many's order of the columns of MOWER_OPTIONS (lawnsim.mower.Mower.columns)
+    "bounce", "bounce_jitter_deg", "turn_range_deg", "turn_rate_per_m", "curvature_per_m",
+    "heading_noise_rad_per_sqrt_m", "slip_rate_per_m", "slip_length_m", "slip_factor", "turn_speed_deg_s",
+    "body_radius", "edge_every",
+)
+_OPTION_COLUMN_DEFAULTS = {"bounce": "uniform", "turn_rate_per_m": 0.0, "curvature_per_m": 0.0,
+                           "heading_noise_rad_per_sqrt_m": 0.0, "body_radius": 0.0, "edge_every": 0}
+
+
+def _mower_columns(options: dict) -> dict:
+    """The columns :func:`run_many` adds for the options of :data:`MOWER_OPTIONS` not at their default."""
+    from .driving import driving_settings
+
+    driving = driving_settings(*(options[key] for key in MOWER_OPTIONS[2:]))
+    columns = driving.columns()
+    if options["body_radius"] != 0.0:
+        columns["body_radius"] = options["body_radius"]
+    if options["edge_every"] != 0:
+        columns["edge_every"] = options["edge_every"]
+    return columns
+
+
 def _point(k: int, grounds: dict, labels: dict, merged: dict, master) -> Point:
     name = ", ".join(f"{k}={_label_text(v)}" for k, v in labels.items())
     if "duration_s" not in merged:
@@ -355,6 +432,10 @@ def _point(k: int, grounds: dict, labels: dict, merged: dict, master) -> Point:
     options = {key: merged.get(key, _RUN_MANY_DEFAULTS[key]) for key in RUN_OPTIONS}
     if options["cutting_width"] is not None and options["cutting_model"] != "disc":
         raise SweepSpecError(f"point {k} ({name}): cutting_width goes with cutting_model 'disc'")
+    try:
+        _mower_columns(options)
+    except (TypeError, ValueError) as err:  # e.g. bounce_jitter with a bounce other than reflect
+        raise SweepSpecError(f"point {k} ({name}): {err}") from None
     checkpoints = merged.get("checkpoints_s")
     if checkpoints is not None:
         if checkpoints and checkpoints[0] == "every":
@@ -417,12 +498,18 @@ def _levels(levels) -> tuple:
 def _label_text(value) -> str:
     if isinstance(value, Battery):
         return value.label()
+    if isinstance(value, tuple):
+        return ",".join(_label_text(v) for v in value)
+    if hasattr(value, "label"):  # a Slip
+        return value.label()
     return "exact" if value is None else f"{value:g}" if isinstance(value, float) else str(value)
 
 
 def _jsonable(value):
     if isinstance(value, Battery):
         return [value.run_min, value.charge_min]
+    if dataclasses.is_dataclass(value):  # a Slip
+        return [_jsonable(v) for v in dataclasses.astuple(value)]
     if isinstance(value, tuple):
         return [_jsonable(v) for v in value]
     return value
@@ -431,7 +518,9 @@ def _jsonable(value):
 def _point_json(p: Point) -> dict:
     return {
         "point": p.index, "map": p.map, "labels": {k: _jsonable(v) for k, v in p.labels.items()},
-        "options": {k: _jsonable(v) for k, v in p.options.items()}, "duration_s": p.duration_s,
+        "options": {k: _jsonable(v) for k, v in p.options.items()
+                    if k not in MOWER_OPTIONS or v != _RUN_MANY_DEFAULTS[k]},  # older specs keep their digests
+        "duration_s": p.duration_s,
         "checkpoints_s": None if p.checkpoints_s is None else list(p.checkpoints_s),
         "runs": p.runs, "master_seed": p.master_seed,
     }
@@ -898,6 +987,9 @@ class SweepFolder:
             kind = pa.string() if column in ("map", "strategy", "cutting_model", "motion") else (
                 pa.int64() if column == "n" else pa.float64())
             fields.append((column, kind))
+            if column == "battery_charge_min":  # run_many's place for them
+                fields += [(c, pa.string() if c in ("bounce", "turn_range_deg") else
+                            pa.int64() if c == "edge_every" else pa.float64()) for c in self.spec.option_columns]
         fields += [("master_seed", pa.int64()), ("run", pa.int64()), ("seed", pa.int64()),
                    ("coverage", pa.float64()), ("cut_pixels", pa.int64())]
         fields += [(level_column(level), pa.float64()) for level in self.spec.levels]
@@ -909,8 +1001,11 @@ class SweepFolder:
         import pyarrow as pa
 
         n = tasks.num_rows
-        values = {"point": point.index, **{c: point.labels[c] for c in self.spec.label_columns},
+        values = {"point": point.index, **{c: _label_value(point.labels[c]) for c in self.spec.label_columns},
                   **{c: columns.get(c) for c in POINT_COLUMNS}, "master_seed": point.master_seed}
+        if self.spec.option_columns:
+            own = _mower_columns(point.options)
+            values.update({c: own.get(c, _OPTION_COLUMN_DEFAULTS.get(c)) for c in self.spec.option_columns})
         values["map"] = point.map
         arrays = []
         for field in schema:
@@ -938,6 +1033,13 @@ class SweepFolder:
             tasks.column("curve_coverage").combine_chunks().flatten(),
             tasks.column("curve_cut_pixels").combine_chunks().flatten(),
         ], schema=schema)
+
+
+def _label_value(value):
+    """A label as a table value: numbers and text as they are, anything else (a turn range, a slip) as text."""
+    if value is None or isinstance(value, (str, numbers.Real)):
+        return value
+    return _label_text(value)
 
 
 def _tiles(slices, runs: int) -> bool:
@@ -1071,7 +1173,10 @@ def run(
         A tqdm progress bar.
     **options
         ``run_many`` options for every point (dt, n, v, strategy,
-        cutting_model, cutting_width, battery, max_redraws).
+        cutting_model, cutting_width, battery, max_redraws, and the body, edge
+        pass and driving options: body_radius, edge_every, bounce,
+        bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip,
+        turn_speed; e.g. ``**lawnsim.mowers.AUTOMOWER_310.options()``).
 
     Returns
     -------
