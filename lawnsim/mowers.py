@@ -194,13 +194,19 @@ class MowerPreset:
         tagged.attrs.update(table.attrs, mower=self.name)
         return tagged
 
+    def figure_text(self, name: str) -> str:
+        """The figure ``name`` (one of :data:`FIGURES`) as text: ``"0.22"``, ``"90,270"``, ``"0.01,1,0.5"``
+        (a slip's rate, length, factor), ``"exact"`` (``dt``)."""
+        if name not in FIGURES:
+            raise ValueError(f"{name!r} is not a figure of a preset; they are {', '.join(FIGURES)}")
+        value = getattr(self, name)
+        return "exact" if name == "dt" and value is None else _shown(value)
+
     def describe(self) -> str:
         """One line per figure: its value and where it comes from."""
         lines = [f"{self.title} (--mower {self.name})"]
         for name in FIGURES:
-            value = getattr(self, name)
-            shown = "exact" if name == "dt" and value is None else _shown(value)
-            lines.append(f"  {name:18s} {shown:>14s}  {self.sources[name]}")
+            lines.append(f"  {name:18s} {self.figure_text(name):>14s}  {self.sources[name]}")
         return "\n".join(lines)
 
 
