@@ -19,8 +19,8 @@ import numpy as np
 import pandas as pd
 
 __all__ = [
-    "TIMER_TABLES", "TimerTable", "curve_rows", "curve_stats", "final_rows", "level_column", "level_summary",
-    "sample_sd", "timer_hours", "timer_table",
+    "TIMER_TABLES", "TimerTable", "curve_rows", "curve_stats", "difference_ci", "final_rows", "level_column",
+    "level_summary", "mean_ci", "sample_sd", "timer_hours", "timer_table",
 ]
 
 Z95 = 1.96  # two-sided 95 % quantile of the normal distribution, for confidence intervals of means
@@ -40,6 +40,52 @@ def sample_sd(values) -> float:
     if not np.all(np.isfinite(values)):
         return math.nan
     return float(values.std(ddof=1))
+
+
+def mean_ci(values) -> tuple[float, float]:
+    """The mean of a sample and the half-width of its 95 % confidence interval.
+
+    The interval is the normal one, ``mean ± 1.96 sd / sqrt(R)`` for ``R`` independent
+    values (sd of :func:`sample_sd`, so a single value has half-width 0 and a sample with a
+    value that is not finite has ``NaN``).
+
+    Parameters
+    ----------
+    values : array_like of float, shape (R,), R >= 1
+
+    Returns
+    -------
+    (float, float)
+        The mean and the half-width, in the values' unit.
+
+    Raises
+    ------
+    ValueError
+        For an empty sample.
+    """
+    values = np.asarray(values, dtype=float).ravel()
+    if values.size == 0:
+        raise ValueError("mean_ci: no values")
+    return float(values.mean()), Z95 * sample_sd(values) / math.sqrt(values.size)
+
+
+def difference_ci(values, baseline) -> tuple[float, float]:
+    """The difference of two sample means, ``mean(values) - mean(baseline)``, and the half-width of
+    its 95 % confidence interval for independent samples: ``1.96 sqrt(sd1²/R1 + sd2²/R2)``.
+
+    Parameters
+    ----------
+    values, baseline : array_like of float
+        Two independent samples (e.g. runs of two variants with different seeds), >= 1 value each.
+
+    Returns
+    -------
+    (float, float)
+        The difference and the half-width, in the values' unit.
+    """
+    mean, half = mean_ci(values)
+    base, base_half = mean_ci(baseline)
+    return mean - base, math.hypot(half, base_half)  # (1.96 se1)² + (1.96 se2)² = 1.96² (se1² + se2²)
 
 
 def final_rows(table: pd.DataFrame) -> pd.DataFrame:
