@@ -254,8 +254,9 @@ def _runs_and_curves():
     """Two points: a point mower (ceiling 1) and a body (ceiling 0.8); two runs each."""
     ceiling = {("m", 0.0): 1.0, ("m", 0.3): 0.8}
     levels = sweep_levels(ceiling)
-    runs = pd.DataFrame({"point": [0, 0, 1, 1], "run": [0, 1, 0, 1], "map": "m", "variant": ["a", "a", "b", "b"],
-                         "body_radius": [0.0, 0.0, 0.3, 0.3], "duration_s": 10800.0, "coverage": [1.0, 0.99, 0.8, 0.79]})
+    runs = pd.DataFrame({"point": [0, 0, 1, 1], "run": [0, 1, 0, 1], "map": "m", "variant": list("aabb"),
+                         "body_radius": [0.0, 0.0, 0.3, 0.3], "duration_s": 10800.0,
+                         "coverage": [1.0, 0.99, 0.8, 0.79]})
     for k, level in enumerate(levels):  # the time to a level of the whole lawn: 1000 s x (its rank + 1) + run
         runs[level_column(level)] = [1000.0 * (k + 1) + r for r in runs["run"]]
     curves = pd.DataFrame({"point": np.repeat([0, 0, 1, 1], 3), "run": np.repeat([0, 1, 0, 1], 3),

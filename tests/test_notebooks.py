@@ -38,6 +38,13 @@ TABLES = {  # table in data/ -> the notebook that writes it (data/README.md docu
     "my_map_summary.csv": "06-my-map.ipynb",
     "disc_convergence.parquet": "07-realistic-mower.ipynb",
     "exact_vs_stepped.parquet": "07-realistic-mower.ipynb",
+    "realism_effects.csv": "08-realism.ipynb",
+    "realism_effects_runs.parquet": "08-realism.ipynb",
+    "realism_uncut.csv": "08-realism.ipynb",
+    "realism_calibration.csv": "08-realism.ipynb",
+    "realism_calibration_runs.parquet": "08-realism.ipynb",
+    "realism_strategies.csv": "08-realism.ipynb",
+    "realism_strategies_runs.parquet": "08-realism.ipynb",
     "real_garden_runs.parquet": "10-real-garden.ipynb",
     "real_garden_summary.csv": "10-real-garden.ipynb",
 }
