@@ -2,10 +2,11 @@
 
 Usage::
 
-    python benchmarks/kernel_shape.py lawnsim/_kernels/*.py      # or any files
+    python benchmarks/kernel_shape.py                             # lawnsim/_kernels/*.py
+    python benchmarks/kernel_shape.py path/to/file.py ...         # or any files
 
-Counts the functions decorated with ``njit`` (or the package's ``kernel`` / ``entry``, which
-are ``njit`` with options), and prints the largest argument count and the five longest
+Counts the functions decorated with ``njit`` (or the package's ``kernel`` / ``entry`` / ``hot``,
+which are ``njit`` with options), and prints the largest argument count and the five longest
 functions, with and without their docstrings. Prints; asserts nothing.
 """
 
@@ -13,8 +14,11 @@ from __future__ import annotations
 
 import ast
 import sys
+from pathlib import Path
 
-DECORATORS = ("njit", "kernel", "entry")
+KERNELS = Path(__file__).resolve().parent.parent / "lawnsim" / "_kernels"
+
+DECORATORS = ("njit", "kernel", "entry", "hot")
 
 
 def kernels(paths):
@@ -31,7 +35,10 @@ def kernels(paths):
 
 
 def main() -> None:
-    rows = list(kernels(sys.argv[1:]))
+    paths = sys.argv[1:] or sorted(str(p) for p in KERNELS.glob("*.py"))
+    rows = list(kernels(paths))
+    if not rows:
+        sys.exit(f"kernel_shape: no numba functions in {' '.join(paths)}")
     widest = max(rows, key=lambda r: r[2])
     print(f"{len(rows)} kernel functions; most arguments: {widest[2]} ({widest[1]}, {widest[0]})")
     print("longest: " + "; ".join(f"{r[1]} {r[3]} lines ({r[4]} without its docstring)"
