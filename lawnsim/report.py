@@ -47,6 +47,15 @@ REQUIRED_TABLES = (
     "my_map_summary.csv",
     "disc_convergence.parquet",
     "exact_vs_stepped.parquet",
+    "realism_effects.csv",
+    "realism_uncut.csv",
+    "realism_calibration.csv",
+    "realism_strategies.csv",
+    "growth_workload.csv",
+    "growth_variants.csv",
+    "growth_pixels.csv",
+    "real_garden_summary.csv",
+    "real_garden_runs.parquet",
 )
 MAP_NAMES = ("simple", "small_house", "my_map", "comb_garden")
 REFERENCE = (0.1, 5)  # the assignment's (dt [s], N)
@@ -55,10 +64,13 @@ LEVEL = 0.99  # "every spot": the coverage level of the workload criterion
 ASSUMED_GROWTH_MM_PER_DAY = 5.0  # [mm/day] an assumption, in the busiest weeks (see the workload section)
 HUSQVARNA = ("Automower 310", "Automower 315")  # the timer tables compared with (lawnsim.analysis.TIMER_TABLES)
 HUSQVARNA_BRACKET = (500, 750)  # [m²] the table's areas around small_house's
+TUNED_ON_M2 = 500  # [m²] the calibration lawn notebook 08 tunes the 310's speed on
+REAL_GARDEN = "real_garden.toml"  # the garden drawn as outlines (notebook 10), in maps/
 
 
 # What each column the report reads must hold:
 TEXT = "text"  # a value (any text)
+LABEL = "label"  # a text, or empty where it does not apply
 NUMBER = "number"  # a finite number
 TIME = "time"  # a number, inf allowed ("not reached")
 WHOLE = "whole"  # a whole number
@@ -89,6 +101,33 @@ SCHEMAS = {
                                  "duration_s": NUMBER},
     "exact_vs_stepped.parquet": {"motion": TEXT, "dt": OPTIONAL, "n": WHOLE, "run": WHOLE, "coverage": NUMBER,
                                  "duration_s": NUMBER},
+    "realism_effects.csv": {"map": TEXT, "variant": TEXT, "runs": WHOLE, "ceiling": NUMBER, "reached_99": WHOLE,
+                            **{f"{m}{s}": OPTIONAL for m in ("coverage_2h", "t99_h", "uncut_24h_m2")
+                               for s in ("_ci95", "_effect", "_effect_ci95")},
+                            "coverage_2h": NUMBER, "t99_h": TIME, "uncut_24h_m2": NUMBER},
+    "realism_uncut.csv": {"map": TEXT, "variant": TEXT, "seed": WHOLE, "uncut_m2": NUMBER, "uncut_strip_m2": NUMBER,
+                          "uncut_edge_band_m2": NUMBER, "uncut_inside_m2": NUMBER},
+    "realism_calibration.csv": {"comparison": TEXT, "map": TEXT, "mower": TEXT, "lawn_m2": NUMBER, "area_m2": OPTIONAL,
+                                "v": OPTIONAL, "runs": OPTIONAL, "hours_per_day": OPTIONAL,
+                                "hours_per_day_ci95": OPTIONAL, "husqvarna_hours_per_day": OPTIONAL, "ratio": OPTIONAL,
+                                "clock": LABEL, "time_h": OPTIONAL, "coverage": OPTIONAL, "coverage_ci95": OPTIONAL,
+                                "sportelli": OPTIONAL},
+    "realism_strategies.csv": {"map": TEXT, "strategy": TEXT, "edge": TEXT, "runs": WHOLE, "t99_h": TIME,
+                               "t99_ci95_h": OPTIONAL, "uncut_cuttable_24h_m2": NUMBER,
+                               "uncut_cuttable_24h_ci95_m2": OPTIONAL, "t99_idealised_no_battery_h": TIME},
+    "growth_workload.csv": {"map": TEXT, "lawn_area_m2": NUMBER, "share": NUMBER, "cutting_height_mm": NUMBER,
+                            "growth_mm_per_day": NUMBER, "runs": WHOLE, "hours_mean": TIME, "ci95_low": TIME,
+                            "ci95_high": TIME, "hours_q05": TIME, "hours_q95": TIME, "resolution_h": NUMBER,
+                            "rule_99pc_2days_h": TIME, "husqvarna_310_h": NUMBER, "husqvarna_315_h": NUMBER,
+                            "gardena_city_500_max_h": NUMBER, "mcculloch_500_max_h": NUMBER},
+    "growth_variants.csv": {"map": TEXT, "run": WHOLE, "share": NUMBER, "cutting_height_mm": NUMBER,
+                            "growth_mm_per_day": NUMBER, "hours_per_day": TIME, "resolution_h": NUMBER},
+    "growth_pixels.csv": {"map": TEXT, "hours_per_day": NUMBER, "run": WHOLE, "x_m": NUMBER, "y_m": NUMBER,
+                          "mean_height_mm": NUMBER, "max_height_mm": NUMBER},
+    "real_garden_summary.csv": {"cells": TEXT, "cell_size_m": NUMBER, "lawn_m2": NUMBER, "coverage_2h_mean": NUMBER,
+                                "coverage_2h_ci95": NUMBER, "time_to_99_mean_h": TIME, "time_to_99_ci95_h": OPTIONAL,
+                                "hours_per_day": TIME, "boustrophedon_efficiency": OPTIONAL},
+    "real_garden_runs.parquet": {"experiment": TEXT, "map": TEXT, "run": WHOLE},
 }
 OPTIONAL_COLUMNS = {"cutting_width.csv": {"a": OPTIONAL}}  # used when present
 # The order the report reads the rows of the per-run tables in, whatever order their files hold them in:
@@ -150,6 +189,11 @@ def build_report(data_dir="data", maps_dir="maps", out_dir="report") -> Path:
             (_strategy_section, ("strategies_runs.parquet", "strategies_curves.parquet", "strategy_summary.csv"),
              (figures,)),
             (_my_map_section, ("my_map_summary.csv",), ()),
+            (_realism_section, ("realism_effects.csv", "realism_uncut.csv", "realism_calibration.csv",
+                                "realism_strategies.csv"), (grounds, figures)),
+            (_growth_section, ("growth_workload.csv", "growth_variants.csv", "growth_pixels.csv",
+                               "workload_summary.csv", "my_map_summary.csv"), (figures,)),
+            (_real_garden_section, ("real_garden_summary.csv", "real_garden_runs.parquet"), (maps_dir,)),
         ):
             try:
                 values.update(section(*(tables[name] for name in names), *args))
@@ -203,8 +247,9 @@ def _checked(frame: pd.DataFrame, path: Path, schema: dict) -> pd.DataFrame:
     for column, kind in schema.items():
         raw = frame[column]
         empty = raw.isna().to_numpy()
-        if kind == TEXT:
-            _first_bad(path, column, raw, empty, "empty (a value is needed)")
+        if kind in (TEXT, LABEL):
+            if kind == TEXT:
+                _first_bad(path, column, raw, empty, "empty (a value is needed)")
             continue
         values = pd.to_numeric(raw, errors="coerce").astype(float)
         _first_bad(path, column, raw, values.isna().to_numpy() & ~empty, "is not a number")
@@ -673,3 +718,406 @@ def _my_map_section(summary: pd.DataFrame) -> dict:
         "mm_comb_median": _hours(comb["time_median_s"].iloc[0]),
     }
 
+
+
+# -- the real mower, grass growth, the real garden ----------------------------------
+
+
+def _needed(frame: pd.DataFrame, table: str, columns, why: str) -> None:
+    """A ReportError naming the first row of ``frame`` (its index: the row of ``table``) that has an empty cell
+    in one of ``columns``, which ``why`` needs."""
+    for column in columns:
+        empty = frame[column].isna()
+        if empty.any():
+            raise ReportError(f"{_cell(table, int(frame.index[np.flatnonzero(empty.to_numpy())[0]]))}: "
+                              f"column {column}: empty, but {why}")
+
+
+def _pm(value: float, half: float, digits: int = 2, sign: bool = False) -> str:
+    """``value ± half`` (``half`` NaN: the value alone); "not reached" for an infinite value."""
+    if not math.isfinite(value):
+        return "not reached"
+    text = f"{value:+.{digits}f}" if sign else f"{value:.{digits}f}"
+    return text if not math.isfinite(half) else f"{text} ± {half:.{digits}f}"
+
+
+def _rows_for(frame: pd.DataFrame, table: str, **where) -> pd.DataFrame:
+    """The rows of ``frame`` with ``column == value`` for every ``where`` item, or a ReportError naming them."""
+    mask = np.ones(len(frame), dtype=bool)
+    for column, value in where.items():
+        mask &= (frame[column] == value).to_numpy()
+    if not mask.any():
+        raise ReportError(f"{table}: no row for " + ", ".join(f"{c} {v!r}" for c, v in where.items()))
+    return frame[mask]
+
+
+def _variant_order(variants) -> list:
+    """``idealised`` first, the preset last, the single factors between them in the table's order."""
+    names = list(dict.fromkeys(variants))
+    return [v for v in ("idealised",) if v in names] + [v for v in names if v not in ("idealised", "preset")] + \
+        [v for v in ("preset",) if v in names]
+
+
+def _realism_section(effects: pd.DataFrame, uncut: pd.DataFrame, calibration: pd.DataFrame,
+                     strategies: pd.DataFrame, grounds: dict, figures: Path) -> dict:
+    from .mowers import AUTOMOWER_310, AUTOMOWER_315, FIGURES
+
+    # the presets' figures and their basis (lawnsim.mowers: source, derived, assumption, numerical)
+    preset_rows = [[f"`{name}`", AUTOMOWER_310.figure_text(name), AUTOMOWER_315.figure_text(name),
+                    AUTOMOWER_310.sources[name].split(":")[0]] for name in FIGURES]
+    assumed = [name for name in FIGURES if AUTOMOWER_310.sources[name].startswith("assumption")]
+
+    # 1. the effects of each factor
+    names = list(dict.fromkeys(effects["map"]))
+    table_rows, factor_lines, strip_lines, sums = [], [], [], {}
+    for name in names:
+        rows = effects[effects["map"] == name]
+        for variant in ("idealised", "+ body", "preset"):
+            _rows_for(rows, "realism_effects.csv", map=name, variant=variant)
+        if name not in grounds:
+            raise ReportError(f"realism_effects.csv: map {name!r} is not one of the report's maps")
+        _needed(rows[rows["variant"] != "idealised"], "realism_effects.csv",
+                ["t99_h_effect", "t99_h_effect_ci95", "uncut_24h_m2_effect", "uncut_24h_m2_effect_ci95"],
+                "the variant is not the idealised mower")
+        by = rows.set_index("variant")
+        for variant in _variant_order(rows["variant"]):
+            r = by.loc[variant]
+            effect = variant != "idealised"
+            table_rows.append([f"`{name}`", variant, _pct(r["ceiling"], 2), _pm(r["coverage_2h"], r["coverage_2h_ci95"]),
+                               _pm(r["t99_h"], r["t99_h_ci95"]),
+                               _pm(r["t99_h_effect"], r["t99_h_effect_ci95"], sign=True) if effect else "–",
+                               _pm(r["uncut_24h_m2"], r["uncut_24h_m2_ci95"]),
+                               _pm(r["uncut_24h_m2_effect"], r["uncut_24h_m2_effect_ci95"], sign=True)
+                               if effect else "–"])
+        factors = [v for v in _variant_order(rows["variant"]) if v.startswith("+ ") and v != "+ body"]
+        parts = []
+        for variant in factors:
+            r = by.loc[variant]
+            resolved = abs(r["t99_h_effect"]) > r["t99_h_effect_ci95"]
+            parts.append(f"{variant[2:]} {_pm(r['t99_h_effect'], r['t99_h_effect_ci95'], sign=True)} h"
+                         + ("" if resolved else " (not resolved)"))
+        alone = sum(by.loc[v, "t99_h_effect"] for v in _variant_order(rows["variant"]) if v.startswith("+ "))
+        preset = by.loc["preset"]
+        interact = abs(preset["t99_h_effect"] - alone) > preset["t99_h_effect_ci95"]
+        factor_lines.append(f"on `{name}` {', '.join(parts)}; all five together (the preset) "
+                            f"{_pm(preset['t99_h_effect'], preset['t99_h_effect_ci95'], sign=True)} h against "
+                            f"{alone:+.2f} h for the sum of the five alone ("
+                            + ("outside the preset's interval: the factors interact" if interact else
+                               "within the preset's interval") + ")")
+        body = by.loc["+ body"]
+        strip_lines.append(f"{(1 - body['ceiling']) * grounds[name].lawn_area:.1f} m² of `{name}` (a ceiling of "
+                           f"{_pct(body['ceiling'], 2)} % of its {grounds[name].lawn_area:g} m²), and it adds "
+                           f"{_pm(body['uncut_24h_m2_effect'], body['uncut_24h_m2_effect_ci95'], sign=True)} m² "
+                           "to the lawn uncut after 24 h")
+
+    # where the grass stays uncut after 24 h: the mean over the runs of each (map, variant)
+    means = uncut.groupby(["map", "variant"], sort=False)[["uncut_m2", "uncut_strip_m2", "uncut_edge_band_m2",
+                                                           "uncut_inside_m2"]].mean()
+    uncut_lines = []
+    for name in dict.fromkeys(uncut["map"]):
+        for variant in ("preset", "preset, no edge pass"):
+            _rows_for(uncut, "realism_uncut.csv", map=name, variant=variant)
+        p, q = means.loc[(name, "preset")], means.loc[(name, "preset, no edge pass")]
+        uncut_lines.append(f"on `{name}` the preset leaves {p['uncut_m2']:.2f} m² uncut, {p['uncut_strip_m2']:.2f} m² "
+                           f"of it in the strip; in the edge band {p['uncut_edge_band_m2']:.2f} m² "
+                           f"({q['uncut_edge_band_m2']:.2f} m² without the edge pass), inside "
+                           f"{p['uncut_inside_m2']:.2f} m² ({q['uncut_inside_m2']:.2f} m²)")
+    uncut_runs = int(uncut.groupby(["map", "variant"]).size().min())
+
+    # 2. calibration: Husqvarna's timer table
+    timer = calibration[calibration["comparison"].str.startswith("hours a day")]
+    if timer.empty:
+        raise ReportError("realism_calibration.csv: no row for comparison 'hours a day, Husqvarna timer table'")
+    _needed(timer, "realism_calibration.csv", ["area_m2", "v", "runs", "hours_per_day", "hours_per_day_ci95",
+                                               "husqvarna_hours_per_day", "ratio"], "comparison is the timer table")
+    timer = timer.sort_values(["mower", "area_m2"], kind="stable")
+    cal_rows = [[f"{r.area_m2:g} m² (`{r.map}`)", f"`{r.mower}`", f"{r.v:g}", _pm(r.hours_per_day, r.hours_per_day_ci95),
+                 f"{r.husqvarna_hours_per_day:g}", f"{r.ratio:.3f}"] for r in timer.itertuples()]
+    untuned = {p.name: _rows_for(timer, "realism_calibration.csv", mower=p.name) for p in (AUTOMOWER_310, AUTOMOWER_315)}
+    tuned_name = f"{AUTOMOWER_310.name} (tuned v)"
+    tuned = _rows_for(timer, "realism_calibration.csv", mower=tuned_name)
+    at_tuning = _rows_for(untuned[AUTOMOWER_310.name], "realism_calibration.csv", area_m2=TUNED_ON_M2).iloc[0]
+    tuned_v = float(tuned["v"].iloc[0])
+    if not math.isclose(round(at_tuning["v"] * at_tuning["ratio"], 2), tuned_v):
+        raise ReportError(f"realism_calibration.csv: the tuned speed {tuned_v:g} m/s is not the 310's "
+                          f"{at_tuning['v']:g} m/s x its ratio {at_tuning['ratio']:.3f} at {TUNED_ON_M2} m²")
+    predicted = tuned[tuned["area_m2"] != TUNED_ON_M2]
+
+    def ratios(rows):
+        return ", ".join(f"{r.ratio:.3f}" for r in rows.itertuples())
+
+    # Sportelli et al. 2022: coverage after 1 h and 2 h
+    field = calibration[calibration["comparison"].str.startswith("coverage, Sportelli")]
+    if field.empty:
+        raise ReportError("realism_calibration.csv: no row for comparison 'coverage, Sportelli et al. 2022'")
+    _needed(field, "realism_calibration.csv", ["clock", "time_h", "coverage", "coverage_ci95", "sportelli", "ratio"],
+            "comparison is Sportelli et al. 2022")
+    published = field.groupby("time_h")["sportelli"].first()
+    if set(published.index) != {1.0, 2.0}:
+        raise ReportError("realism_calibration.csv: the Sportelli rows need time_h 1 and 2")
+    field_rows = []
+    cells = field.set_index(["map", "mower", "clock", "time_h"])
+    order = field.drop_duplicates(["map", "mower"]).sort_values(["lawn_m2", "mower"], kind="stable")
+    for r in order.itertuples():
+        row = [f"`{r.map}`", f"{r.lawn_m2:g}", f"`{r.mower}`"]
+        for clock, time_h in (("mowing only", 1.0), ("mowing only", 2.0), ("operating time", 2.0)):
+            try:
+                c = cells.loc[(r.map, r.mower, clock, time_h)]
+            except KeyError:
+                raise ReportError(f"realism_calibration.csv: no Sportelli row for map {r.map!r}, mower {r.mower!r}, "
+                                  f"clock {clock!r}, time_h {time_h:g}") from None
+            row.append(f"{_pm(c['coverage'], c['coverage_ci95'], 1)} ({c['ratio']:.2f})")
+        field_rows.append(row)
+    p310 = field[(field["mower"] == AUTOMOWER_310.name) & (field["clock"] == "mowing only")]
+    smallest = p310[p310["lawn_m2"] == p310["lawn_m2"].min()].set_index("time_h")
+    largest = p310[p310["lawn_m2"] == p310["lawn_m2"].max()].set_index("time_h")
+    rate = -math.log(1 - published[1.0] / 100)  # [1/h] the exponential law through the 1 h figure
+    swept = AUTOMOWER_310.cutting_width * AUTOMOWER_310.v * 3600  # [m²/h]
+
+    # the calibration figure: hours a day against the lawn's area
+    fig, ax = _figure(7, 4.5)
+    for mower, rows_ in timer.groupby("mower", sort=False):
+        ax.errorbar(rows_["area_m2"], rows_["hours_per_day"], yerr=rows_["hours_per_day_ci95"], marker="o", capsize=3,
+                    label=f"lawnsim, {mower} ({rows_['v'].iloc[0]:g} m/s)")
+    for mower in (AUTOMOWER_310.name, AUTOMOWER_315.name):
+        rows_ = untuned[mower]
+        ax.plot(rows_["area_m2"], rows_["husqvarna_hours_per_day"], "k--" if "310" in mower else "k:", linewidth=1,
+                label=f"Husqvarna's timer table, {mower[-3:]}")
+    ax.set_xlabel("lawn area [m²]")
+    ax.set_ylabel("hours a day (99 % of the cuttable lawn every 2 days) [h]")
+    ax.set_title("The presets against Husqvarna's timer table (95 % CI)")
+    ax.legend(fontsize=8)
+    _save(fig, figures / "calibration.png")
+
+    # 3. the strategies with the preset
+    strat_rows, ranking = [], []
+    for name in dict.fromkeys(strategies["map"]):
+        rows = strategies[strategies["map"] == name]
+        with_edge = _rows_for(rows, "realism_strategies.csv", map=name, edge="edge pass")
+        ranked = with_edge.sort_values("t99_h", kind="stable")
+        text = []
+        for k, r in enumerate(ranked.itertuples()):
+            text.append(f"`{r.strategy}` {_pm(r.t99_h, r.t99_ci95_h)} h")
+            if k + 1 < len(ranked):
+                nxt = ranked.iloc[k + 1]
+                half = math.hypot(np.nan_to_num(r.t99_ci95_h), np.nan_to_num(nxt["t99_ci95_h"]))
+                text.append("<" if nxt["t99_h"] - r.t99_h > half else "≈")
+        ranking.append(f"on `{name}` " + " ".join(text))
+        for strategy in dict.fromkeys(ranked["strategy"]):
+            one = rows[rows["strategy"] == strategy].set_index("edge")
+            if "no edge pass" not in one.index:
+                raise ReportError(f"realism_strategies.csv: no row for map {name!r}, strategy {strategy!r}, "
+                                  "edge 'no edge pass'")
+            e, o = one.loc["edge pass"], one.loc["no edge pass"]
+            strat_rows.append([f"`{name}`", f"`{strategy}`", str(int(e["runs"])), _pm(e["t99_h"], e["t99_ci95_h"]),
+                               _pm(o["t99_h"], o["t99_ci95_h"]),
+                               _pm(e["uncut_cuttable_24h_m2"], e["uncut_cuttable_24h_ci95_m2"]),
+                               _pm(o["uncut_cuttable_24h_m2"], o["uncut_cuttable_24h_ci95_m2"]),
+                               _hours(3600 * e["t99_idealised_no_battery_h"], 2)])
+    return {
+        "rm_preset_table": _markdown_table(["figure", f"`{AUTOMOWER_310.name}`", f"`{AUTOMOWER_315.name}`", "basis"],
+                                           preset_rows),
+        "rm_assumed": ", ".join(f"`{name}`" for name in assumed),
+        "rm_sourced": " and ".join(f"`{name}`" for name in FIGURES if AUTOMOWER_310.sources[name].startswith("source")),
+        "rm_body_radius": f"{AUTOMOWER_310.body_radius:g}",
+        "rm_edge_every": f"{AUTOMOWER_310.edge_every:g}",
+        "rm_runs": str(int(effects["runs"].min())),
+        "rm_effects_table": _markdown_table(
+            ["map", "variant", "ceiling [%]", "coverage after 2 h [%]", "time to 99 % of the cuttable lawn [h]",
+             "effect [h]", "uncut after 24 h [m²]", "effect [m²]"], table_rows),
+        "rm_strip": "; ".join(strip_lines),
+        "rm_factors": "; ".join(factor_lines),
+        "rm_uncut_runs": str(uncut_runs),
+        "rm_uncut": "; ".join(uncut_lines),
+        "rm_cal_runs": str(int(timer["runs"].min())),
+        "rm_cal_table": _markdown_table(["lawn", "mower", "v [m/s]", "hours a day [h] (95 % CI)",
+                                         "Husqvarna [h]", "ratio"], cal_rows),
+        "rm_ratios_310": ratios(untuned[AUTOMOWER_310.name]),
+        "rm_ratios_315": ratios(untuned[AUTOMOWER_315.name]),
+        "rm_areas": ", ".join(f"{a:g}" for a in untuned[AUTOMOWER_310.name]["area_m2"]),
+        "rm_v_310": f"{at_tuning['v']:g}",
+        "rm_tuned_on": str(TUNED_ON_M2),
+        "rm_tuned_v": f"{tuned_v:g}",
+        "rm_tuned_predicted": " and ".join(f"{r.ratio:.3f} at {r.area_m2:g} m² ({r.hours_per_day:.2f} h against "
+                                           f"{r.husqvarna_hours_per_day:g} h)" for r in predicted.itertuples()),
+        "rm_sportelli_1h": f"{published[1.0]:.2f}",
+        "rm_sportelli_2h": f"{published[2.0]:.2f}",
+        "rm_field_table": _markdown_table(["map", "lawn [m²]", "mower", "mowing only, 1 h [%] (ratio)",
+                                           "mowing only, 2 h [%] (ratio)", "operating time, 2 h [%] (ratio)"],
+                                          field_rows),
+        "rm_small_lawn": f"`{smallest['map'].iloc[0]}`",
+        "rm_small_1h": f"{smallest.loc[1.0, 'coverage']:.1f}",
+        "rm_small_2h": f"{smallest.loc[2.0, 'coverage']:.1f}",
+        "rm_small_ratios": f"{smallest.loc[1.0, 'ratio']:.2f} and {smallest.loc[2.0, 'ratio']:.2f}",
+        "rm_large_lawn": f"`{largest['map'].iloc[0]}`",
+        "rm_large_ratios": f"{largest.loc[1.0, 'ratio']:.2f} and {largest.loc[2.0, 'ratio']:.2f}",
+        "rm_equivalent_m2": f"{swept / rate:.0f}",
+        "rm_strategy_table": _markdown_table(
+            ["map", "strategy", "runs", "to 99 % [h], edge pass", "no edge pass", "uncut after 24 h [m²], edge pass",
+             "no edge pass", "idealised, no battery [h]"], strat_rows),
+        "rm_ranking": "; ".join(ranking),
+    }
+
+
+def _growth_section(workload: pd.DataFrame, variants: pd.DataFrame, pixels: pd.DataFrame, rule_small: pd.DataFrame,
+                    rule_mine: pd.DataFrame, figures: Path) -> dict:
+    from .growth import ONE_THIRD, hours_summary
+
+    # the section-4 rule, as the report computes it, must be the rule the growth table compares with
+    rules = {"small_house": ("workload_summary.csv", rule_small),
+             "my_map": ("my_map_summary.csv", rule_mine[rule_mine["map"] == "my_map"])}
+    for name, (table, summary) in rules.items():
+        row = _rows_for(workload, "growth_workload.csv", map=name)
+        ours = summary[(summary["model"] == "disc+battery") & np.isclose(summary["level"], LEVEL)]
+        ours = _one(ours, table, f"model 'disc+battery' at level {LEVEL:g}")["time_mean_s"] / 3600 / REVISIT_DAYS
+        theirs = float(row["rule_99pc_2days_h"].iloc[0])
+        if not math.isclose(ours, theirs, rel_tol=1e-9):
+            raise ReportError(f"{_cell('growth_workload.csv', int(row.index[0]))}: column rule_99pc_2days_h: "
+                              f"{theirs:g} h, but {table} gives {ours:g} h")
+    rows, lines = [], []
+    for r in workload.itertuples():
+        rows.append([f"`{r.map}`", f"{r.lawn_area_m2:g}", f"**{r.hours_mean:.2f}** ({r.ci95_low:.2f}–{r.ci95_high:.2f}; "
+                     f"runs {r.hours_q05:.2f}–{r.hours_q95:.2f})", f"{r.rule_99pc_2days_h:.2f}",
+                     f"{r.husqvarna_310_h:.2f} / {r.husqvarna_315_h:.2f}",
+                     f"{r.gardena_city_500_max_h:g} / {r.mcculloch_500_max_h:g}"])
+        lines.append(f"{r.hours_mean / r.rule_99pc_2days_h:.2f} times the rule's hours and "
+                     f"{r.hours_mean / r.husqvarna_310_h:.2f} times the Automower 310's on `{r.map}`")
+    first = workload.iloc[0]
+    for column in ("share", "cutting_height_mm", "growth_mm_per_day", "resolution_h", "runs"):
+        if not (workload[column] == first[column]).all():
+            raise ReportError(f"growth_workload.csv: column {column}: the maps differ; the report quotes one value")
+    cut, rate, share = float(first["cutting_height_mm"]), float(first["growth_mm_per_day"]), float(first["share"])
+    limit_mm = ONE_THIRD * cut
+
+    def gap_days(cut_mm: float) -> float:  # [days] the longest a pixel may go uncut within the one-third rule
+        return (ONE_THIRD - 1) * cut_mm / rate
+
+    summary = hours_summary(variants, by=("cutting_height_mm", "share"))
+    summary = summary.sort_values(["share", "cutting_height_mm"], kind="stable")
+    var_rows = [[f"{r.cutting_height_mm:g}", f"{100 * r.share:g} %", f"{gap_days(r.cutting_height_mm):.2f}",
+                 str(r.runs), f"{r.hours_mean:.2f} ({r.ci95_low:.2f}–{r.ci95_high:.2f})", f"{r.resolution_h:g}"]
+                for r in summary.itertuples()]
+    # the rule's own terms: a gap of REVISIT_DAYS days (the cutting height that allows it) and LEVEL of the lawn
+    own = summary[np.isclose(summary["share"], LEVEL)]
+    own = own.iloc[(own["cutting_height_mm"].map(gap_days) - REVISIT_DAYS).abs().argsort()[:1]]
+    own = _one(own, "growth_variants.csv", f"share {LEVEL:g}").copy()
+    rule_small_h = float(_rows_for(workload, "growth_workload.csv", map="small_house")["rule_99pc_2days_h"].iloc[0])
+
+    # where the grass grows long: the time-averaged height of every pixel, and the share ever above the rule
+    heights, long_lines = {}, []
+    for name, part in pixels.groupby("map", sort=False):
+        xs, ys = np.unique(part["x_m"]), np.unique(part["y_m"])
+        step = float(np.min(np.diff(xs))) if xs.size > 1 else 1.0  # [m] the pixel side
+        col = np.rint((part["x_m"].to_numpy() - xs[0]) / step).astype(np.int64)  # a column without lawn stays empty
+        row = np.rint((part["y_m"].to_numpy() - ys[0]) / step).astype(np.int64)
+        if col.max() > 10_000 or row.max() > 10_000:
+            raise ReportError(f"growth_pixels.csv: the pixels of map {name!r} do not lie on a grid")
+        grid = np.full((row.max() + 1, col.max() + 1), np.nan)
+        grid[row, col] = part["mean_height_mm"].to_numpy()
+        heights[name] = (grid, (xs[0] - step / 2, xs[0] + (col.max() + 0.5) * step,
+                                ys[0] - step / 2, ys[0] + (row.max() + 0.5) * step))
+        long_lines.append(f"on `{name}` ({part['hours_per_day'].iloc[0]:g} h a day) the mean height is "
+                          f"{part['mean_height_mm'].mean():.1f} mm, the tallest pixel {part['max_height_mm'].max():.0f} mm, "
+                          f"and {_pct((part['max_height_mm'] > limit_mm).mean(), 0)} % of the lawn is taller than "
+                          f"{limit_mm:g} mm at some moment")
+    fig, axes = _figure(5.2 * len(heights), 4.6, ncols=len(heights))
+    axes = np.atleast_1d(axes)
+    top = max(np.nanmax(grid) for grid, _ in heights.values())
+    for ax, (name, (grid, extent)) in zip(axes, heights.items()):
+        image = ax.imshow(grid, origin="lower", extent=extent, cmap="YlGn", vmin=cut, vmax=top, interpolation="nearest")
+        ax.set_title(f"{name}: time-averaged height [mm]")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_aspect("equal")
+    fig.colorbar(image, ax=list(axes), shrink=0.8, label="mm")
+    _save(fig, figures / "growth_heights.png")
+    return {
+        "gr_rate": f"{rate:g}",
+        "gr_cut": f"{cut:g}",
+        "gr_limit": f"{limit_mm:g}",
+        "gr_share": f"{100 * share:g}",
+        "gr_gap": f"{gap_days(cut):.2f}",
+        "gr_runs": str(int(first["runs"])),
+        "gr_resolution": f"{first['resolution_h']:g}",
+        "gr_table": _markdown_table(["map", "lawn [m²]", f"growth model: {100 * share:g} % within the rule [h/day] "
+                                     "(95 % CI; 5–95 % of runs)", f"rule: {100 * LEVEL:g} % every {REVISIT_DAYS} days "
+                                     "[h/day]", "Husqvarna 310 / 315 [h/day]",
+                                     "Gardena SILENO city / McCulloch ROB S, 500 m² models: at most [h/day]"], rows),
+        "gr_ratios": "; ".join(lines),
+        "gr_variants_table": _markdown_table(["cutting height [mm]", "share", "allowed gap [days]", "runs",
+                                              "hours a day (95 % CI)", "resolution [h]"], var_rows),
+        "gr_own_cut": f"{own['cutting_height_mm']:g}",
+        "gr_own_gap": f"{gap_days(own['cutting_height_mm']):.2f}",
+        "gr_own_share": f"{100 * own['share']:g}",
+        "gr_own_hours": f"{own['hours_mean']:.1f}",
+        "gr_rule_small": f"{rule_small_h:.1f}",
+        "gr_long": "; ".join(long_lines),
+    }
+
+
+def _real_garden_section(summary: pd.DataFrame, runs: pd.DataFrame, maps_dir: Path) -> dict:
+    import tomllib
+
+    path = maps_dir / REAL_GARDEN
+    try:
+        own_cell = float(tomllib.loads(path.read_text(encoding="utf-8"))["cell_size"])
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError, KeyError, TypeError, ValueError) as err:
+        raise ReportError(f"{path}: no readable cell_size ({type(err).__name__}: {err})") from None
+    summary = summary.sort_values("cell_size_m", ascending=False, kind="stable")
+    counts = runs.groupby(["experiment", "map"]).size()
+    for experiment in ("2 h", "workload"):
+        if experiment not in counts.index.get_level_values(0):
+            raise ReportError(f"real_garden_runs.parquet: no runs of experiment {experiment!r}")
+    rows = []
+    for r in summary.itertuples():
+        eff = r.boustrophedon_efficiency
+        rows.append([f"{r.cell_size_m:g} m", f"{r.lawn_m2:g}", _pm(100 * r.coverage_2h_mean, 100 * r.coverage_2h_ci95, 1),
+                     _pm(r.time_to_99_mean_h, r.time_to_99_ci95_h), _pm(r.hours_per_day, r.time_to_99_ci95_h / REVISIT_DAYS),
+                     f"{eff:.2f}" if math.isfinite(eff) else "–"])
+    own = summary[np.isclose(summary["cell_size_m"], own_cell)]
+    own = _one(own, "real_garden_summary.csv", f"the garden's own cell size, {own_cell:g} m")
+    if not math.isfinite(own["hours_per_day"]) or not math.isfinite(own["boustrophedon_efficiency"]):
+        raise ReportError(f"real_garden_summary.csv: the row at {own_cell:g} m needs hours_per_day and "
+                          "boustrophedon_efficiency")
+    husqvarna = {model[-3:]: timer_hours(model, float(own["lawn_m2"])) for model in HUSQVARNA}
+    coarse = summary.iloc[0]
+    finest = summary.iloc[-1]
+    coarse_map = read_map(path, cell_size=float(coarse["cell_size_m"]))
+    regions = coarse_map.lawn_regions()
+    reached = summary[np.isfinite(summary["hours_per_day"])]
+    if reached.empty:
+        raise ReportError("real_garden_summary.csv: no cell size reaches 99 %")
+    return {
+        "rg_runs_2h": str(int(counts.loc["2 h"].min())),
+        "rg_runs_work": str(int(counts.loc["workload"].min())),
+        "rg_sizes": ", ".join(f"{c:g}" for c in summary["cell_size_m"]),
+        "rg_table": _markdown_table(["cell size", "lawn [m²]", "coverage after 2 h [%] (95 % CI)",
+                                     "time to 99 % [h]", f"hours a day, {100 * LEVEL:g} % every {REVISIT_DAYS} days",
+                                     "boustrophedon efficiency"], rows),
+        "rg_own_cell": f"{own_cell:g}",
+        "rg_own_lawn": f"{own['lawn_m2']:g}",
+        "rg_own_cov": _pm(100 * own["coverage_2h_mean"], 100 * own["coverage_2h_ci95"], 1),
+        "rg_own_hours": _pm(own["hours_per_day"], own["time_to_99_ci95_h"] / REVISIT_DAYS, 1),
+        "rg_husqvarna_310": f"{husqvarna['310']:.1f}",
+        "rg_husqvarna_315": f"{husqvarna['315']:.1f}",
+        "rg_ratio_310": f"{own['hours_per_day'] / husqvarna['310']:.2f}",
+        "rg_efficiency": f"{own['boustrophedon_efficiency']:.2f}",
+        "rg_coarse": f"{coarse['cell_size_m']:g}",
+        "rg_coarse_lawn": f"{coarse['lawn_m2']:g}",
+        "rg_finest": f"{finest['cell_size_m']:g}",
+        "rg_finest_lawn": f"{finest['lawn_m2']:g}",
+        "rg_coarse_regions": str(regions.count),
+        "rg_coarse_unreachable": f"{regions.unreachable_area:g}",
+        "rg_cov_lo": f"{100 * summary['coverage_2h_mean'].min():.1f}",
+        "rg_cov_hi": f"{100 * summary['coverage_2h_mean'].max():.1f}",
+        "rg_coarse_reach": ("so 99 % is never reached there" if not math.isfinite(coarse["hours_per_day"])
+                            else "yet 99 % is reached there"),
+        "rg_hours_spread": f"{reached['hours_per_day'].max() - reached['hours_per_day'].min():.2f}",
+        "rg_half_lo": f"{(reached['time_to_99_ci95_h'] / REVISIT_DAYS).min():.2f}",
+        "rg_half_hi": f"{(reached['time_to_99_ci95_h'] / REVISIT_DAYS).max():.2f}",
+        "rg_hours_lo": f"{reached['hours_per_day'].min():.1f}",
+        "rg_hours_hi": f"{reached['hours_per_day'].max():.1f}",
+        "rg_reached_from": f"{reached['cell_size_m'].max():g}",
+        "rg_eff_lo": f"{summary['boustrophedon_efficiency'].min():.2f}",
+        "rg_eff_hi": f"{summary['boustrophedon_efficiency'].max():.2f}",
+    }

@@ -49,3 +49,44 @@ def test_cli_report_bad_data_dir(capsys, tmp_path):
     assert main(["report", "--data", str(tmp_path), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "missing (run `make notebooks`" in err
+
+
+@pytest.mark.parametrize(("table", "column", "bad", "problem"), [
+    ("realism_effects.csv", "t99_h", "-inf", "is not a time"),
+    ("realism_strategies.csv", "runs", "twenty", "is not a number"),
+    ("growth_workload.csv", "hours_mean", "", "empty"),
+    ("real_garden_summary.csv", "lawn_m2", "inf", "is not a finite number"),
+])
+def test_a_bad_cell_in_a_new_table_names_file_and_line_and_writes_nothing(tmp_path, table, column, bad, problem):
+    data = tmp_path / "data"
+    data.mkdir()
+    for name in REQUIRED_TABLES:
+        (data / name).symlink_to(ROOT / "data" / name)
+    lines = (ROOT / "data" / table).read_text(encoding="utf-8").splitlines()
+    header = lines[0].split(",")
+    cells = lines[2].split(",")  # line 3 of the file (no quoted commas in these tables' rows)
+    cells[header.index(column)] = bad
+    lines[2] = ",".join(cells)
+    (data / table).unlink()
+    (data / table).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    out = tmp_path / "out"
+    with pytest.raises(ReportError, match=rf"{table}:3: column {column}: .*{problem}"):
+        build_report(data, ROOT / "maps", out)
+    assert not out.exists()
+
+
+def test_the_growth_rule_must_be_the_workload_sections(tmp_path):
+    data = tmp_path / "data"
+    data.mkdir()
+    for name in REQUIRED_TABLES:
+        (data / name).symlink_to(ROOT / "data" / name)
+    text = (ROOT / "data" / "growth_workload.csv").read_text(encoding="utf-8").splitlines()
+    header = text[0].split(",")
+    cells = text[2].split(",")  # small_house's row
+    at = header.index("rule_99pc_2days_h")
+    cells[at] = str(float(cells[at]) + 1)
+    text[2] = ",".join(cells)
+    (data / "growth_workload.csv").unlink()
+    (data / "growth_workload.csv").write_text("\n".join(text) + "\n", encoding="utf-8")
+    with pytest.raises(ReportError, match=r"growth_workload\.csv:3: column rule_99pc_2days_h: .* but workload_summary"):
+        build_report(data, ROOT / "maps", tmp_path / "out")
