@@ -53,7 +53,7 @@ REQUIRED_TABLES = (
     "realism_strategies.csv",
     "growth_workload.csv",
     "growth_variants.csv",
-    "growth_pixels.csv",
+    "growth_pixels.parquet",
     "real_garden_summary.csv",
     "real_garden_runs.parquet",
 )
@@ -122,7 +122,7 @@ SCHEMAS = {
                             "gardena_city_500_max_h": NUMBER, "mcculloch_500_max_h": NUMBER},
     "growth_variants.csv": {"map": TEXT, "run": WHOLE, "share": NUMBER, "cutting_height_mm": NUMBER,
                             "growth_mm_per_day": NUMBER, "hours_per_day": TIME, "resolution_h": NUMBER},
-    "growth_pixels.csv": {"map": TEXT, "hours_per_day": NUMBER, "run": WHOLE, "x_m": NUMBER, "y_m": NUMBER,
+    "growth_pixels.parquet": {"map": TEXT, "hours_per_day": NUMBER, "run": WHOLE, "x_m": NUMBER, "y_m": NUMBER,
                           "mean_height_mm": NUMBER, "max_height_mm": NUMBER},
     "real_garden_summary.csv": {"cells": TEXT, "cell_size_m": NUMBER, "lawn_m2": NUMBER, "coverage_2h_mean": NUMBER,
                                 "coverage_2h_ci95": NUMBER, "time_to_99_mean_h": TIME, "time_to_99_ci95_h": OPTIONAL,
@@ -191,7 +191,7 @@ def build_report(data_dir="data", maps_dir="maps", out_dir="report") -> Path:
             (_my_map_section, ("my_map_summary.csv",), ()),
             (_realism_section, ("realism_effects.csv", "realism_uncut.csv", "realism_calibration.csv",
                                 "realism_strategies.csv"), (grounds, figures)),
-            (_growth_section, ("growth_workload.csv", "growth_variants.csv", "growth_pixels.csv",
+            (_growth_section, ("growth_workload.csv", "growth_variants.csv", "growth_pixels.parquet",
                                "workload_summary.csv", "my_map_summary.csv"), (figures,)),
             (_real_garden_section, ("real_garden_summary.csv", "real_garden_runs.parquet"), (maps_dir,)),
         ):
@@ -1011,7 +1011,7 @@ def _growth_section(workload: pd.DataFrame, variants: pd.DataFrame, pixels: pd.D
         col = np.rint((part["x_m"].to_numpy() - xs[0]) / step).astype(np.int64)  # a column without lawn stays empty
         row = np.rint((part["y_m"].to_numpy() - ys[0]) / step).astype(np.int64)
         if col.max() > 10_000 or row.max() > 10_000:
-            raise ReportError(f"growth_pixels.csv: the pixels of map {name!r} do not lie on a grid")
+            raise ReportError(f"growth_pixels.parquet: the pixels of map {name!r} do not lie on a grid")
         grid = np.full((row.max() + 1, col.max() + 1), np.nan)
         grid[row, col] = part["mean_height_mm"].to_numpy()
         heights[name] = (grid, (xs[0] - step / 2, xs[0] + (col.max() + 0.5) * step,
