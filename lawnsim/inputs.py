@@ -360,9 +360,12 @@ class _KernelThread:
 
 
 _KERNEL_THREADS = threading.local()
+SHORT_STEPS = 1_000_000
+"""Seed-model steps that a kernel runs in the calling thread (``call_kernel(..., short=True)``):
+about 10 ms at the kernel's 100 M steps/s, and well under a second on any machine."""
 
 
-def call_kernel(kernel, *args, stop: np.ndarray, poll=None):
+def call_kernel(kernel, *args, stop: np.ndarray, poll=None, short: bool = False):
     """Call ``kernel(*args)`` in the kernels' worker thread and return what it returns.
 
     The kernel must release the GIL (``nogil=True``) and look at ``stop`` (a uint8 array of
@@ -373,9 +376,19 @@ def call_kernel(kernel, *args, stop: np.ndarray, poll=None):
     :class:`MemoryLimitError`. Calls from several threads run side by side. ``poll``, if
     given, is called every 50 ms while the kernel runs (a progress bar reading a counter the
     kernel writes).
+
+    ``short=True`` is for a call the caller knows to return within a few milliseconds (see
+    :data:`SHORT_STEPS`): it runs in the calling thread itself, which saves the hand-over to
+    the worker thread and back (measured: about 0.5 ms a call, half the time of a 2-h
+    ``simulate`` of the seed model); a Ctrl-C during it is raised when it returns.
     """
     import numba
 
+    if short:
+        try:
+            return kernel(*args)
+        except MemoryError as error:
+            raise MemoryLimitError(f"out of memory in the simulation kernel: {error}") from None
     worker = getattr(_KERNEL_THREADS, "worker", None)
     if worker is None:
         worker = _KERNEL_THREADS.worker = _KernelThread()

@@ -29,6 +29,7 @@ from .coverage import NEVER
 from .defaults import DEFAULT_DT, MAX_REDRAWS, MOWER_SPEED
 from .driving import driving_settings
 from .inputs import (
+    SHORT_STEPS,
     MemoryLimitError,
     TrappedError,
     behaviour_record,
@@ -211,6 +212,7 @@ def _simulate_seed_model(ground, params, mower: Mower, seed, keep_trace, max_red
     status = call_kernel(
         seed_walk, ground_record(ground, mower), motion_record(ground, params, max_redraws),
         machine_record(ground, params, mower), tally, np.uint32(seed), record, stop=stop,
+        short=params.n_steps <= SHORT_STEPS,
     )
     c = ground.cell_size
     if status == records.TRAPPED:

@@ -2,6 +2,7 @@
 
 import threading
 import time
+from pathlib import Path
 
 import numba
 import numpy as np
@@ -95,3 +96,35 @@ def test_a_kernel_sees_the_stop_flag_set_by_ctrl_c(monkeypatch):
     # the kernel returns at its next look at the flag (within a millisecond's spin here)
     assert call_kernel(_threads_seen, stop, stop=stop) == numba.get_num_threads()
     assert time.perf_counter() - start < 5.0  # the STOP_WAIT_S bound is 1 s; 5 s is slack for slow CI
+
+
+def _which_thread():
+    return threading.get_ident()
+
+
+def test_a_short_call_runs_in_the_calling_thread_and_a_long_one_does_not():
+    stop = np.zeros(1, np.uint8)
+    assert call_kernel(_which_thread, stop=stop, short=True) == threading.get_ident()
+    assert call_kernel(_which_thread, stop=stop) != threading.get_ident()
+
+
+def test_a_short_call_turns_memory_errors_into_memory_limit_errors():
+    def fails():
+        raise MemoryError("no room")
+
+    with pytest.raises(MemoryLimitError, match="out of memory in the simulation kernel: no room"):
+        call_kernel(fails, stop=np.zeros(1, np.uint8), short=True)
+
+
+def test_simulate_of_the_seed_model_is_the_same_short_or_not(monkeypatch):
+    # a 30-min run (18 000 steps) runs in the calling thread; with SHORT_STEPS = 0 the same run
+    # goes to the worker thread: the same trace and coverage bit for bit
+    import lawnsim
+    from lawnsim import simulation
+
+    ground = lawnsim.read_map(Path(__file__).resolve().parent.parent / "maps" / "small_house.csv")
+    short = simulation.simulate(ground, 1800, seed=11)
+    monkeypatch.setattr(simulation, "SHORT_STEPS", 0)
+    handed_over = simulation.simulate(ground, 1800, seed=11)
+    np.testing.assert_array_equal(short.trace, handed_over.trace)
+    assert short.coverage == handed_over.coverage
