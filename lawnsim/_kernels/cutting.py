@@ -302,40 +302,44 @@ def cut_capsule_passes(lawn, n, tally, seg, r):
             return
 
 
-def cut_move(ground, motion, machine, tally, seg):
-    """Record the cuts of one straight move (called from compiled kernels only).
+def cut_disc(lawn, n, tally, seg, r, exact_times):
+    """The disc cutter's cuts of one straight move (called from compiled kernels; a call per move).
 
     Which recorder runs is decided when the calling kernel is compiled, from the type of
-    ``tally.sward``: ``None`` (no growth recorded) gives :func:`cut_first` — first cuts, the
-    disc or the point cutter of the motion — and a :data:`lawnsim._kernels.records.Sward`
-    gives :func:`cut_every_pass`. So a walk that records no growth compiles none of the
-    growth code (which would double its compile time), and a growth run compiles a walk of
-    its own. Called as Python (``NUMBA_DISABLE_JIT=1``) it makes the same choice at run time.
+    ``tally.sward``: ``None`` (no growth recorded) gives :func:`cut_capsule` (first cuts), a
+    :data:`lawnsim._kernels.records.Sward` :func:`cut_capsule_passes` (every pass; growth runs
+    move exactly). So a walk that records no growth compiles none of the growth code (which
+    would double its compile time), and a growth run compiles a walk of its own. Called as
+    Python (``NUMBA_DISABLE_JIT=1``) it makes the same choice at run time.
     """
-    if tally.sward is None:  # as Python (NUMBA_DISABLE_JIT=1): the same choice, made at run time
-        return cut_first(ground, motion, machine, tally, seg)
-    return cut_every_pass(ground, machine, tally, seg)
+    if tally.sward is None:
+        return cut_capsule(lawn, n, tally, seg, r, exact_times)
+    return cut_capsule_passes(lawn, n, tally, seg, r)
 
 
-@overload(cut_move)
-def _cut_move(ground, motion, machine, tally, seg):
-    sward = tally.types[tally.fields.index("sward")]
-    if isinstance(sward, types.NoneType):
-        return lambda ground, motion, machine, tally, seg: cut_first(ground, motion, machine, tally, seg)
-    return lambda ground, motion, machine, tally, seg: cut_every_pass(ground, machine, tally, seg)
+@overload(cut_disc)
+def _cut_disc(lawn, n, tally, seg, r, exact_times):
+    # Not inlined: an inlined overload (inline="always") was miscompiled by numba 0.68 (trace points
+    # of the edge pass went unwritten) and warned of a variable out of scope. The call costs a move
+    # of the disc little; the point cutter's moves, one a step, do not go through here.
+    if isinstance(tally.types[tally.fields.index("sward")], types.NoneType):
+        def first(lawn, n, tally, seg, r, exact_times):
+            cut_capsule(lawn, n, tally, seg, r, exact_times)
+
+        return first
+
+    def every(lawn, n, tally, seg, r, exact_times):
+        cut_capsule_passes(lawn, n, tally, seg, r)
+
+    return every
 
 
-@kernel
-def cut_every_pass(ground, machine, tally, seg):
-    """The cuts of one straight move in a growth run: the disc cutter's every pass."""
-    cut_capsule_passes(ground.lawn, machine.n, tally, seg, machine.radius)
-
-
-@kernel
-def cut_first(ground, motion, machine, tally, seg):
-    """Record the first cuts of one straight move: the disc, or the point cutter of the motion."""
+@hot
+def cut_move(ground, motion, machine, tally, seg):
+    """Record the cuts of one straight move: the disc (:func:`cut_disc`), or the point cutter of
+    the motion."""
     if machine.radius > 0.0:
-        cut_capsule(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
+        cut_disc(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
     elif motion.exact:
         cut_path_pixels(ground.lawn, machine.n, tally, seg, motion.v, False)
     else:
