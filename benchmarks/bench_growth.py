@@ -94,7 +94,7 @@ class Runs:
                         np.zeros((1, *shape)), np.zeros((1, *shape)), np.zeros((1, 0, *shape)),
                         np.zeros((1, 64 * 29, 2)), np.zeros((1, 3), dtype=np.int64), np.zeros(1, dtype=np.int64),
                         np.zeros((1, 2)), np.zeros(1, dtype=np.int64), np.zeros(1, dtype=np.uint8))
-        batch_grow(self.grounds, self.motion, self.machine, self.plan, self.timer, np.array([self.timer.length]),
+        batch_grow(self.grounds, self.motion, self.machine, self.plan, None, self.timer, np.array([self.timer.length]),
                    np.array([self.seed], dtype=np.uint32), self.growth, spec, out)
         assert out.status[0] == records.OK, out.status
         return out.final[0].copy()

@@ -45,17 +45,19 @@ import pandas as pd
 from ._kernels import records
 from ._kernels.growth import DAY
 from ._kernels.paths import path_buffer_size
-from ._kernels.records import Ground, Growth
+from ._kernels.records import Growth
 from ._kernels.weeks import GrowthOut, GrowthSpec, batch_grow
-from .battery import Battery, home_tree
+from .battery import Battery
 from .coverage import lawn_pixels
 from .defaults import DEFAULT_CUTTING_WIDTH, DEFAULT_N, MAX_REDRAWS, MOWER_SPEED
+from .driving import driving_settings
 from .inputs import (
-    call_kernel, check_max_redraws, check_memory, check_parameters, machine_record, motion_record, plan_record,
-    trapped_error,
+    behaviour_record, call_kernel, check_max_redraws, check_memory, check_parameters, ground_record, kernel_space,
+    machine_record, motion_record, plan_record, trapped_error,
 )
 from .maps import GroundMap
 from .mower import mower_settings
+from .planning import distance_tree
 from .seeds import resolve_seed, run_seeds
 
 __all__ = [
@@ -422,13 +424,29 @@ def grow(
     frame_times_s=(),
     progress: bool = True,
     max_redraws: int = MAX_REDRAWS,
+    dt: float | None = None,
+    cutting_model: str = "disc",
+    body_radius: float = 0.0,
+    edge_every: int = 0,
+    bounce: str = "uniform",
+    bounce_jitter: float | None = None,
+    turn_range=None,
+    turn_rate: float = 0.0,
+    curvature: float = 0.0,
+    heading_noise: float = 0.0,
+    slip=None,
+    turn_speed: float | None = None,
 ) -> GrowthResult:
     """Simulate ``runs`` independent runs of grass growth and mowing, in parallel.
 
     The mower is the realistic one (``docs/model.md``): the disc cutter, exact motion,
-    by default the default battery; it mows only inside the ``schedule``'s windows. The
-    run starts at midnight (``t = 0``, day 0 a Monday) with the mower parked at the
-    station and the whole lawn ``grass.start_height`` tall.
+    by default the default battery, and the options of :func:`lawnsim.simulate` (its body,
+    edge pass and driving options, each off by default); it mows only inside the
+    ``schedule``'s windows. The run starts at midnight (``t = 0``, day 0 a Monday) with the
+    mower parked at the station and the whole lawn ``grass.start_height`` tall.
+
+    A mower preset's options go in as they are:
+    ``grow(ground, duration_s, schedule=..., **lawnsim.mowers.AUTOMOWER_310.options())``.
 
     Parameters
     ----------
@@ -447,6 +465,16 @@ def grow(
         repeats the run whose ``seed`` column is ``s``.
     n, v, strategy, cutting_width, battery, max_redraws
         As in :func:`lawnsim.simulate` (the strategy must have an exact form).
+    dt, cutting_model
+        Only ``None`` (exact motion) and ``"disc"``: growth runs no other mower. They are
+        taken so that the options of a preset (:meth:`lawnsim.mowers.MowerPreset.options`)
+        or of :func:`lawnsim.simulate` can be passed unchanged.
+    body_radius, edge_every
+        The body [m] and the edge pass, as in :func:`lawnsim.simulate`: with a body the
+        strip along the walls that the cutter never reaches
+        (:func:`lawnsim.body.cuttable_lawn`) counts as lawn and grows uncut up to the cap.
+    bounce, bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip, turn_speed
+        The driving options (:mod:`lawnsim.driving`), as in :func:`lawnsim.simulate`.
     sample_every_s : float
         Interval [s] of the height samples: at ``0, every, 2 every, ...`` and at the end.
         A sample sees exactly the cuts made up to its time; where the samples fall changes
@@ -481,11 +509,48 @@ def grow(
     return _grow(ground, duration_s, schedule=schedule, grass=grass, runs=runs, seed=seed, seeds=seeds, n=n, v=v,
                  strategy=strategy, cutting_width=cutting_width, battery=battery, sample_every_s=sample_every_s,
                  thresholds_mm=thresholds_mm, quantiles=quantiles, window_start_s=window_start_s,
-                 frame_times_s=frame_times_s, progress=progress, max_redraws=max_redraws, hours=None)
+                 frame_times_s=frame_times_s, progress=progress, max_redraws=max_redraws, hours=None, dt=dt,
+                 cutting_model=cutting_model, body_radius=body_radius, edge_every=edge_every, bounce=bounce,
+                 bounce_jitter=bounce_jitter, turn_range=turn_range, turn_rate=turn_rate, curvature=curvature,
+                 heading_noise=heading_noise, slip=slip, turn_speed=turn_speed)
+
+
+DRIVING_OPTIONS = ("bounce", "bounce_jitter", "turn_range", "turn_rate", "curvature", "heading_noise", "slip",
+                   "turn_speed")
+BASE_COLUMNS = ("strategy", "cutting_model", "cutting_width", "battery_run_min", "battery_charge_min")
+"""The columns of :meth:`lawnsim.mower.Mower.columns` that every mower has (the rest: options not at their defaults)."""
+
+MOWER_OPTIONS = {
+    "n": DEFAULT_N, "v": MOWER_SPEED, "strategy": "random", "cutting_width": DEFAULT_CUTTING_WIDTH, "battery": True,
+    "max_redraws": MAX_REDRAWS, "dt": None, "cutting_model": "disc", "body_radius": 0.0, "edge_every": 0,
+    "bounce": "uniform", "bounce_jitter": None, "turn_range": None, "turn_rate": 0.0, "curvature": 0.0,
+    "heading_noise": 0.0, "slip": None, "turn_speed": None,
+}
+"""The mower's keyword arguments of :func:`grow` (and :func:`hours_for_share`) and their defaults."""
+
+
+def growth_mower(dt, cutting_model, cutting_width, battery, strategy, body_radius, edge_every, **driving):
+    """The :class:`lawnsim.mower.Mower` of a growth run, checked as :func:`lawnsim.simulate` checks it.
+
+    Growth runs exact motion with the disc cutter only: ``dt`` must be ``None`` and
+    ``cutting_model`` ``"disc"`` (they are taken so that a preset's options pass unchanged).
+
+    Raises
+    ------
+    TypeError, ValueError
+        For an option out of range, naming it.
+    """
+    if dt is not None:
+        raise ValueError(f"grass growth runs exact motion only: dt must be None, got {dt!r}")
+    if cutting_model != "disc":
+        raise ValueError(f"grass growth runs the disc cutter only: cutting_model must be 'disc', got {cutting_model!r}")
+    return mower_settings("disc", cutting_width, battery, strategy, None, body_radius, edge_every,
+                          driving_settings(**driving))
 
 
 def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strategy, cutting_width, battery,
-          sample_every_s, thresholds_mm, quantiles, window_start_s, frame_times_s, progress, max_redraws, hours):
+          sample_every_s, thresholds_mm, quantiles, window_start_s, frame_times_s, progress, max_redraws, hours, dt,
+          cutting_model, body_radius, edge_every, **driving):
     """:func:`grow`, with ``hours`` [h], one window length per run (``None``: the schedule's for every run)."""
     if not isinstance(schedule, Schedule):
         raise TypeError(f"schedule must be a lawnsim.growth.Schedule, got {type(schedule).__name__}")
@@ -495,7 +560,7 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     duration_s = params.duration_s
     if duration_s <= 0:
         raise ValueError(f"duration_s must be > 0, got {duration_s:g}")
-    model = mower_settings("disc", cutting_width, battery, strategy, None)
+    model = growth_mower(dt, cutting_model, cutting_width, battery, strategy, body_radius, edge_every, **driving)
     if seeds is None:
         master, seeds = run_seeds(seed, runs)
     else:
@@ -534,17 +599,21 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     pixels = pixel_shape[0] * pixel_shape[1]
     S, K, Q, M = len(all_t), len(thresholds), len(quantiles), len(frames)
     event_rows = days * 64 + 16
+    space = kernel_space(ground, params, model)  # the map's cells, or the body's grid of one cell per pixel
     check_memory(
         {"the samples": 8 * runs * S * (2 + K + Q), "the per-pixel maps": 8 * runs * pixels * 2,
          "the height frames": 8 * runs * M * pixels, "the events": 16 * runs * event_rows,
-         "the runs' own maps": 8 * 3 * pixels * min(runs, _threads()) + 16 * path_buffer_size(rows, cols)},
+         "the runs' own maps": 8 * 3 * pixels * min(runs, _threads()) + 16 * path_buffer_size(*space.shape)},
         "use fewer runs, a longer sample_every_s, fewer frame_times_s or a smaller n",
     )
-    c = ground.cell_size
-    grounds = Ground(ground.free, ground.free, c, ground.start[0] / c, ground.start[1] / c, home_tree(ground))
-    motion = motion_record(ground, params, check_max_redraws(max_redraws))
+    max_redraws = check_max_redraws(max_redraws)
+    grounds = ground_record(ground, model, params)  # as simulate builds them
+    if model.battery is None:  # the timer sends the mower home when a window closes, battery or not
+        grounds = grounds._replace(home=distance_tree(space.free, space.station_cell).astype(np.int32))
+    motion = motion_record(ground, params, max_redraws, model)
     machine = machine_record(ground, params, model)
     plan = plan_record(ground, params, model)
+    behaviour = behaviour_record(ground, params, model)  # None for today's driving
     spec = GrowthSpec(window_start_s, all_t, thresholds, quantiles, snap)
     timer = schedule.record()
     while True:
@@ -554,13 +623,14 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
             np.zeros((runs, event_rows, 2)), np.zeros((runs, 3), dtype=np.int64), np.zeros(runs, dtype=np.int64),
             np.zeros((runs, 2)), np.zeros(runs, dtype=np.int64), np.zeros(1, dtype=np.uint8),
         )
-        _run_batch(grounds, motion, machine, plan, timer, 3600.0 * hours, seeds, growth, spec, out, progress,
-                   desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
+        _run_batch(grounds, motion, machine, plan, behaviour, timer, 3600.0 * hours, seeds, growth, spec, out,
+                   progress, desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
         if np.any(out.status == records.EVENTS_FULL):
             event_rows = int(out.counter[:, records.N_EVENTS].max())
             continue
         break
-    _raise_for_status(out, ground, seeds, max_redraws)
+    final = space.to_metres(out.final)  # [m]
+    _raise_for_status(out, ground, seeds, max_redraws, final)
 
     lawn = lawn_pixels(ground, params.n)
     span = duration_s - window_start_s
@@ -572,7 +642,7 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
                            quantiles)
     table.attrs.update(master_seed=master, lawn_pixels=int(lawn.sum()), window_start_s=window_start_s)
     events = [out.events[r, : out.counter[r, records.N_EVENTS]].copy() for r in range(runs)]
-    return GrowthResult(table, mean_map, max_map, frames, frames_mm, events, out.final * c, ground, grass, schedule,
+    return GrowthResult(table, mean_map, max_map, frames, frames_mm, events, final, ground, grass, schedule,
                         params.n, duration_s, window_start_s, seeds)
 
 
@@ -590,7 +660,7 @@ def _threads() -> int:
     return numba.get_num_threads()
 
 
-def _run_batch(grounds, motion, machine, plan, timer, lengths, seeds, growth, spec, out, progress, desc):
+def _run_batch(grounds, motion, machine, plan, behaviour, timer, lengths, seeds, growth, spec, out, progress, desc):
     """One call of the parallel kernel, with a progress bar fed by the samples the runs have taken."""
     from tqdm.auto import tqdm
 
@@ -599,16 +669,17 @@ def _run_batch(grounds, motion, machine, plan, timer, lengths, seeds, growth, sp
         def poll():
             bar.update(int(out.progress.sum()) - bar.n)
 
-        call_kernel(batch_grow, grounds, motion, machine, plan, timer, np.ascontiguousarray(lengths, dtype=float),
-                    seeds, growth, spec, out, stop=out.stop, poll=poll if progress else None)
+        call_kernel(batch_grow, grounds, motion, machine, plan, behaviour, timer,
+                    np.ascontiguousarray(lengths, dtype=float), seeds, growth, spec, out, stop=out.stop,
+                    poll=poll if progress else None)
         poll()
 
 
-def _raise_for_status(out, ground, seeds, max_redraws):
+def _raise_for_status(out, ground, seeds, max_redraws, final):
     trapped = np.flatnonzero(out.status == records.TRAPPED)
     if trapped.size:
         r = trapped[0]
-        raise trapped_error(ground, out.final[r] * ground.cell_size, 0.0, max_redraws, seed=int(seeds[r]))
+        raise trapped_error(ground, final[r], 0.0, max_redraws, seed=int(seeds[r]))
     if np.any(out.status == records.TOO_MANY_MOVES):
         raise ValueError("a run made more than 2**31 straight moves: use a shorter duration")
     if np.any(out.status == records.INTERRUPTED):  # pragma: no cover - only after Ctrl-C, which raises first
@@ -621,11 +692,7 @@ def _samples_table(ground, model, params, schedule, grass, hours, seeds, all_t, 
     S = len(times)
     columns = {
         "map": ground.name,
-        "strategy": model.strategy.name,
-        "cutting_model": model.cutting_model,
-        "cutting_width": model.cutting_width,
-        "battery_run_min": np.nan if model.battery is None else model.battery.run_min,
-        "battery_charge_min": np.nan if model.battery is None else model.battery.charge_min,
+        **model.columns(),  # strategy, cutting_model, cutting_width, battery; the options not at their defaults
         "n": params.n,
         "v": params.v,
         "duration_s": params.duration_s,
@@ -737,12 +804,18 @@ def hours_for_share(
         Halvings of the bracket.
     weeks, burn_in_days, runs, seed, grass, start_hour, days, sample_every_s, progress, **mower
         As in :func:`grow` and :class:`Schedule` (``mower``: ``n``, ``v``, ``strategy``,
-        ``cutting_width``, ``battery``).
+        ``cutting_width``, ``battery``, ``max_redraws``, ``body_radius``, ``edge_every`` and the
+        driving options; ``dt=None`` and ``cutting_model="disc"`` are accepted, so a preset's
+        ``**lawnsim.mowers.AUTOMOWER_310.options()`` passes unchanged). With a body the strip the
+        cutter never reaches counts as lawn: a ``share`` above the cuttable share of the lawn
+        (:func:`lawnsim.body.cuttable_lawn`) is then out of reach (``inf``); ask
+        ``share * cuttable`` for a share of the cuttable lawn.
 
     Returns
     -------
     pandas.DataFrame
-        One row per run: ``map, run, seed, share, statistic, cutting_height_mm,
+        One row per run: ``map`` (then the mower's options not at their defaults, as in
+        :func:`grow`'s samples), ``run, seed, share, statistic, cutting_height_mm,
         growth_mm_per_day, weeks, burn_in_days, hours_low, hours_per_day`` (the answer [h],
         ``inf`` if not reached), ``resolution_h`` and ``achieved`` (the statistic at the
         answer). ``attrs`` holds ``master_seed`` and ``evaluations`` (the list of every
@@ -767,12 +840,14 @@ def hours_for_share(
     achieved = np.full(len(seeds), np.nan)
     evaluations = []
 
-    options = dict(n=DEFAULT_N, v=MOWER_SPEED, strategy="random", cutting_width=DEFAULT_CUTTING_WIDTH, battery=True,
-                   max_redraws=MAX_REDRAWS)
+    options = dict(MOWER_OPTIONS)
     unknown = set(mower) - set(options)
     if unknown:
         raise TypeError(f"hours_for_share got an unexpected keyword argument {sorted(unknown)[0]!r}")
     options.update(mower)
+    model = growth_mower(**{key: options[key] for key in ("dt", "cutting_model", "cutting_width", "battery",
+                                                            "strategy", "body_radius", "edge_every")},
+                         **{key: options[key] for key in DRIVING_OPTIONS})
 
     def evaluate(hours):
         result = _grow(ground, duration_s, schedule=schedule, grass=grass, runs=len(seeds), seed=master, seeds=None,
@@ -793,8 +868,10 @@ def hours_for_share(
         achieved = np.where(reachable & ok, stats, achieved)
         low = np.where(reachable & ~ok, mid, low)
     answer = np.where(reachable, high, np.inf)
+    extra = {key: value for key, value in model.columns().items() if key not in BASE_COLUMNS}
     table = pd.DataFrame({
         "map": ground.name,
+        **extra,  # the options not at their defaults: body_radius, edge_every, the driving options
         "run": np.arange(len(seeds)),
         "seed": seeds.astype(np.int64),
         "share": share,

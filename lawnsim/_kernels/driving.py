@@ -42,7 +42,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import kernel
-from .cutting import cut_capsule, cut_path_pixels
+from .cutting import cut_move, cut_path_pixels
 from .grid import heading_is_free, point_is_free, ray_to_wall, square_is_free
 from .records import REFLECT
 
@@ -309,9 +309,10 @@ def speed_factor(behaviour, wander):
 @kernel
 def cut_move_at(ground, motion, machine, tally, seg, speed):
     """:func:`lawnsim._kernels.cutting.cut_move` of an exact move at ``speed`` [cells/s] (a slip
-    episode's, not ``motion.v``): the disc times its cuts from ``seg``'s times, the point cutter
-    from the speed."""
+    episode's, not ``motion.v``): the disc times its cuts from ``seg``'s times (so it is
+    ``cut_move`` itself, which in a growth run records every pass), the point cutter from the
+    speed."""
     if machine.radius > 0.0:
-        cut_capsule(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
+        cut_move(ground, motion, machine, tally, seg)
     else:
         cut_path_pixels(ground.lawn, machine.n, tally, seg, speed, False)

@@ -1,6 +1,7 @@
 """Multi-week grass-growth runs (numba): the parallel batch of :func:`lawnsim.grow`.
 
-Each run is one :func:`lawnsim._kernels.walk.walk` under a mowing timer
+Each run is one :func:`lawnsim._kernels.walk.walk` (with the batch's driving behaviour,
+``None`` for today's mower) under a mowing timer
 (:data:`lawnsim._kernels.records.Schedule`) with a recording
 :data:`lawnsim._kernels.records.Sward`, then :func:`lawnsim._kernels.growth.close_sward`
 at the end of the run. Runs are spread over the threads with ``prange``; each reseeds the
@@ -39,7 +40,7 @@ int64 (R, 3) (``Tally.counter``); ``status`` int64 (R,); ``final`` (R, 2); ``pro
 
 
 @njit(cache=True, nogil=True)
-def grow_one(ground, motion, machine, plan, schedule, length, seed, growth, spec, out, r, lawn_pixels):
+def grow_one(ground, motion, machine, plan, behaviour, schedule, length, seed, growth, spec, out, r, lawn_pixels):
     """Run ``r`` of :func:`batch_grow`: its own maps, one walk, the end of its recording."""
     rows, cols = ground.lawn.shape
     n = machine.n
@@ -64,17 +65,19 @@ def grow_one(ground, motion, machine, plan, schedule, length, seed, growth, spec
         sward,
     )
     timer = Schedule(schedule.on, schedule.start, length, schedule.days)
-    status = walk(ground, motion, machine, plan, None, tally, seed, timer)  # (no driving options: behaviour None)
+    status = walk(ground, motion, machine, plan, behaviour, tally, seed, timer)
     if status == OK:
         close_sward(ground.lawn, n, tally.cut_map, sward, motion.duration)
     return status
 
 
 @njit(cache=True, nogil=True, parallel=True)
-def batch_grow(ground, motion, machine, plan, schedule, lengths, seeds, growth, spec, out):
+def batch_grow(ground, motion, machine, plan, behaviour, schedule, lengths, seeds, growth, spec, out):
     """Independent growth runs in parallel: run ``r`` has seed ``seeds[r]`` and a mowing window
     ``lengths[r]`` [s] long (``schedule`` gives the rest of the timer); each writes row ``r`` of
-    the outputs ``out`` (:data:`GrowthOut`).
+    the outputs ``out`` (:data:`GrowthOut`). ``behaviour`` is the driving options'
+    :data:`lawnsim._kernels.records.Behaviour` or ``None`` (today's mower: numba then compiles
+    the walk without the driving code, as for :func:`lawnsim.simulate`).
 
     Notes
     -----
@@ -89,5 +92,5 @@ def batch_grow(ground, motion, machine, plan, schedule, lengths, seeds, growth, 
     lawn_pixels *= n * n
     status = out.status  # bound before the parallel loop (numba/numba#5872)
     for r in prange(seeds.shape[0]):
-        status[r] = grow_one(ground, motion, machine, plan, schedule, lengths[r], seeds[r], growth, spec, out, r,
-                             lawn_pixels)
+        status[r] = grow_one(ground, motion, machine, plan, behaviour, schedule, lengths[r], seeds[r], growth, spec,
+                             out, r, lawn_pixels)
