@@ -19,7 +19,10 @@ With ``--exact`` and no ``--strategies``, the strategies that need a time step a
 ``lawnsim grow MAP [--weeks 4] [--hours-per-day 10] [--start 09:00] [--days mon-sun] [--growth 5.3]
 [--cutting-height 30] [--runs R] [--find-hours SHARE] [--table FILE.csv] ...``: grass growth under a
 mowing schedule, the share of the lawn within the one-third rule in steady state, or the least
-hours a day that keep a share of it there.
+hours a day that keep a share of it there. It takes the mower options of ``simulate``:
+``[--mower NAME] [--body-radius R] [--edge-every K]`` and the driving options, parsed as
+``simulate`` parses them (an option given on the command line overrides the preset's); the
+motion is always exact and the cutter the disc.
 
 Bad input (a missing or malformed map, parameters out of range, an unknown
 option, a trapped robot, a job too large for the memory) prints one line
@@ -610,6 +613,14 @@ def _add_grow_command(commands) -> None:
     battery.add_argument("--no-battery", action="store_true", help="a mower that never charges")
     grow.add_argument("--strategy", choices=[name for name, s in STRATEGIES.items() if s.exact], default="random",
                       help="movement strategy (default %(default)s)")
+    grow.add_argument("--body-radius", type=_positive_or_zero("m"), default=0.0, metavar="R",
+                      help="radius [m] of the mower's body, as in simulate (default 0: a point); the strip along the "
+                      "walls its cutter never reaches counts as lawn and grows uncut")
+    grow.add_argument("--edge-every", type=_whole(0), default=0, metavar="K",
+                      help="an edge pass opens the first session and every K-th after it, as in simulate "
+                      "(default 0: never)")
+    _add_driving_options(grow)
+    _add_mower_option(grow)
     grow.add_argument("--find-hours", type=_share, metavar="SHARE",
                       help="instead: the least hours a day that keep SHARE of the lawn within the one-third rule "
                       "at each day's worst moment (bisection over 0-24 h, per run)")
@@ -667,7 +678,8 @@ def _grow(args) -> str:
     except ValueError as err:
         raise UsageError(_option_names(str(err))) from None
     mower = dict(n=args.n, v=args.v, strategy=args.strategy, cutting_width=args.cutting_width,
-                 battery=None if args.no_battery else args.battery)
+                 battery=None if args.no_battery else args.battery, body_radius=args.body_radius,
+                 edge_every=args.edge_every, **_driving_options(args))
     progress = not args.json and sys.stderr.isatty()
     if args.find_hours is not None:
         table = hours_for_share(ground, args.find_hours, weeks=duration_s / 604800.0,
@@ -682,6 +694,7 @@ def _grow(args) -> str:
             runs = [{k: _plain(v) for k, v in row.items()} for row in table[columns].to_dict(orient="records")]
             return json.dumps({"map": str(args.map), "share": args.find_hours, "master_seed": table.attrs["master_seed"],
                                "runs": runs, "summary": {k: _plain(v) for k, v in summary.items()}})
+        lines.extend(_grow_mower_lines(args))
         lines.append(f"{ground.name}: {ground.lawn_area:g} m² of lawn; {100 * args.find_hours:g} % of it at most "
                      f"{1.5 * args.cutting_height:g} mm tall (1.5 x {args.cutting_height:g} mm) at each day's worst moment, "
                      f"growth {args.growth:g} mm/day; {args.runs} run(s), master seed {table.attrs['master_seed']}")
@@ -703,6 +716,7 @@ def _grow(args) -> str:
         return json.dumps({"map": str(args.map), "master_seed": result.samples.attrs["master_seed"],
                            "steady_state": [{k: _plain(v) for k, v in row.items()}
                                             for row in steady.to_dict(orient="records")]})
+    lines.extend(_grow_mower_lines(args))
     lines.append(f"{ground.name}: {ground.lawn_area:g} m² of lawn, {duration_s / 86400:g} days, "
                  f"{schedule.hours_per_day:g} h a day from {_hhmm(schedule.start_hour)} ({schedule.days_label}), "
                  f"growth {args.growth:g} mm/day, cut to {args.cutting_height:g} mm; {args.runs} run(s), "
@@ -716,6 +730,24 @@ def _grow(args) -> str:
     if args.table is not None:
         lines.append(f"wrote     {args.table}")
     return "\n".join(lines)
+
+
+def _grow_mower_lines(args) -> list[str]:
+    """``lawnsim grow``'s line on the mower (the preset, the body, the edge pass, the driving), when it is
+    not today's default mower (whose output stays as it was: no line)."""
+    driving = _driving_settings(args).label()
+    if args.mower is None and args.body_radius == 0 and args.edge_every == 0 and not driving:
+        return []
+    parts = [args.mower_preset.title + f" (--mower {args.mower})"] if args.mower is not None else []
+    battery = "no battery" if args.no_battery else f"battery {args.battery.label()}"
+    parts.append(f"disc {args.cutting_width:g} m, {args.v:g} m/s, {battery}, n = {args.n}, {args.strategy}")
+    if args.body_radius > 0:
+        parts.append(f"body r = {args.body_radius:g} m")
+    if args.edge_every > 0:
+        parts.append(f"edge pass every {args.edge_every} sessions")
+    if driving:
+        parts.append(driving)
+    return ["mower: " + "; ".join(parts)]
 
 
 def _plain(value):
