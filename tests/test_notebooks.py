@@ -48,7 +48,7 @@ TABLES = {  # table in data/ -> the notebook that writes it (data/README.md docu
     "real_garden_runs.parquet": "10-real-garden.ipynb",
     "real_garden_summary.csv": "10-real-garden.ipynb",
     **{f"growth_{name}.csv": "09-grass-growth.ipynb"
-       for name in ("month", "days", "hours", "variants", "workload", "season")},
+       for name in ("month", "days", "hours", "variants", "workload", "season", "preset")},
     "growth_pixels.parquet": "09-grass-growth.ipynb",
 }
 NBVAL_TIMEOUT_S = 900
