@@ -54,6 +54,7 @@ REQUIRED_TABLES = (
     "growth_workload.csv",
     "growth_variants.csv",
     "growth_pixels.parquet",
+    "growth_preset.csv",
     "real_garden_summary.csv",
     "real_garden_runs.parquet",
 )
@@ -120,6 +121,8 @@ SCHEMAS = {
                             "ci95_high": TIME, "hours_q05": TIME, "hours_q95": TIME, "resolution_h": NUMBER,
                             "rule_99pc_2days_h": TIME, "husqvarna_310_h": NUMBER, "husqvarna_315_h": NUMBER,
                             "gardena_city_500_max_h": NUMBER, "mcculloch_500_max_h": NUMBER},
+    "growth_preset.csv": {"map": TEXT, "mower": TEXT, "run": WHOLE, "share": NUMBER, "share_of_cuttable": NUMBER,
+                          "cuttable_share": NUMBER, "hours_per_day": TIME, "resolution_h": NUMBER},
     "growth_variants.csv": {"map": TEXT, "run": WHOLE, "share": NUMBER, "cutting_height_mm": NUMBER,
                             "growth_mm_per_day": NUMBER, "hours_per_day": TIME, "resolution_h": NUMBER},
     "growth_pixels.parquet": {"map": TEXT, "hours_per_day": NUMBER, "run": WHOLE, "x_m": NUMBER, "y_m": NUMBER,
@@ -192,7 +195,7 @@ def build_report(data_dir="data", maps_dir="maps", out_dir="report") -> Path:
             (_realism_section, ("realism_effects.csv", "realism_uncut.csv", "realism_calibration.csv",
                                 "realism_strategies.csv"), (grounds, figures)),
             (_growth_section, ("growth_workload.csv", "growth_variants.csv", "growth_pixels.parquet",
-                               "workload_summary.csv", "my_map_summary.csv"), (figures,)),
+                               "workload_summary.csv", "my_map_summary.csv", "growth_preset.csv"), (figures,)),
             (_real_garden_section, ("real_garden_summary.csv", "real_garden_runs.parquet"), (maps_dir,)),
         ):
             try:
@@ -960,7 +963,7 @@ def _realism_section(effects: pd.DataFrame, uncut: pd.DataFrame, calibration: pd
 
 
 def _growth_section(workload: pd.DataFrame, variants: pd.DataFrame, pixels: pd.DataFrame, rule_small: pd.DataFrame,
-                    rule_mine: pd.DataFrame, figures: Path) -> dict:
+                    rule_mine: pd.DataFrame, preset: pd.DataFrame, figures: Path) -> dict:
     from .growth import ONE_THIRD, hours_summary
 
     # the section-4 rule, as the report computes it, must be the rule the growth table compares with
@@ -1052,6 +1055,35 @@ def _growth_section(workload: pd.DataFrame, variants: pd.DataFrame, pixels: pd.D
         "gr_own_hours": f"{own['hours_mean']:.1f}",
         "gr_rule_small": f"{rule_small_h:.1f}",
         "gr_long": "; ".join(long_lines),
+        **_growth_preset(preset, workload),
+    }
+
+
+def _growth_preset(preset: pd.DataFrame, workload: pd.DataFrame) -> dict:
+    """The workload of notebook 09's preset run (``growth_preset.csv``) beside the idealised mower's."""
+    from .growth import hours_summary
+    from .mowers import get_preset
+
+    if preset["map"].nunique() != 1 or preset["mower"].nunique() != 1:
+        raise ReportError("growth_preset.csv: the report quotes one map and one mower; the table has more")
+    name, mower = str(preset["map"].iloc[0]), get_preset(str(preset["mower"].iloc[0]))
+    ours = hours_summary(preset).iloc[0]
+    ideal = _rows_for(workload, "growth_workload.csv", map=name).iloc[0]
+    husqvarna = float(ideal["husqvarna_310_h"])
+    return {
+        "gp_map": name,
+        "gp_mower": mower.title,
+        "gp_runs": str(int(ours["runs"])),
+        "gp_share": f"{100 * float(preset['share_of_cuttable'].iloc[0]):g}",
+        "gp_cuttable": _pct(float(preset["cuttable_share"].iloc[0]), 1),
+        "gp_strip": _pct(1 - float(preset["cuttable_share"].iloc[0]), 1),
+        "gp_hours": f"{ours['hours_mean']:.2f}",
+        "gp_ci": f"{ours['ci95_low']:.2f}–{ours['ci95_high']:.2f}",
+        "gp_resolution": f"{ours['resolution_h']:g}",
+        "gp_ideal": f"{ideal['hours_mean']:.2f}",
+        "gp_ratio_ideal": f"{ours['hours_mean'] / ideal['hours_mean']:.2f}",
+        "gp_husqvarna": f"{husqvarna:.2f}",
+        "gp_ratio_husqvarna": f"{ours['hours_mean'] / husqvarna:.2f}",
     }
 
 
