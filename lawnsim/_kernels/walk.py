@@ -644,6 +644,17 @@ def levels_and_checkpoints(cut_times, n_cut, checks, cut_at_checkpoint, time_at_
         time_at_level[level] = cut_times[m - 1] if 0 < m <= n_cut else (0.0 if m == 0 else math.inf)
 
 
+
+@kernel
+def count_lawn_pixels(lawn, n):
+    """Lawn pixels of a coverage map with ``n`` x ``n`` pixels a cell of ``lawn`` (bool (rows, cols))."""
+    cells = 0
+    for j in range(lawn.shape[0]):
+        for i in range(lawn.shape[1]):
+            cells += lawn[j, i]
+    return cells * n * n
+
+
 @njit(cache=True, nogil=True, parallel=True)
 def batch_walk(ground, motion, machine, plan, behaviour, seeds, checks, results):
     """Independent runs of :func:`walk`, in parallel over runs.
@@ -660,11 +671,7 @@ def batch_walk(ground, motion, machine, plan, behaviour, seeds, checks, results)
     """
     rows, cols = ground.lawn.shape
     n = machine.n
-    lawn_pixels = 0
-    for j in range(rows):
-        for i in range(cols):
-            lawn_pixels += ground.lawn[j, i]
-    lawn_pixels *= n * n
+    lawn_pixels = count_lawn_pixels(ground.lawn, n)
     path_rows = 2 * (rows * cols + 2) if machine.run > 0.0 else 0  # paths.path_buffer_size
     # Arrays of a namedtuple are bound to locals before the parallel loop: numba drops writes made
     # through a namedtuple's field inside prange (numba/numba#5872, #7135).

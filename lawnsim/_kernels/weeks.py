@@ -18,7 +18,7 @@ from numba import njit, prange
 
 from .growth import close_sward, start_sward
 from .records import OK, Schedule, Sward, Tally
-from .walk import walk
+from .walk import count_lawn_pixels, walk
 
 QUANTILE_BINS = 1024  # bins of the histogram that finds a sample's quantiles (growth.select_quantiles)
 
@@ -83,13 +83,7 @@ def batch_grow(ground, motion, machine, plan, behaviour, schedule, lengths, seed
     -----
     Jit-compiled with numba (``cache=True, nogil=True, parallel=True``).
     """
-    rows, cols = ground.lawn.shape
-    n = machine.n
-    lawn_pixels = 0
-    for j in range(rows):
-        for i in range(cols):
-            lawn_pixels += ground.lawn[j, i]
-    lawn_pixels *= n * n
+    lawn_pixels = count_lawn_pixels(ground.lawn, machine.n)
     status = out.status  # bound before the parallel loop (numba/numba#5872)
     for r in prange(seeds.shape[0]):
         status[r] = grow_one(ground, motion, machine, plan, behaviour, schedule, lengths[r], seeds[r], growth, spec,
