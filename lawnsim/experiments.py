@@ -302,18 +302,19 @@ def _shown(value) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-MAX_CHUNK_STEPS = 5e6  # steps a thread per kernel call at most (a few tenths of a second): Ctrl-C is seen between calls
+MAX_CHUNK_STEPS = 5e6  # steps a thread per kernel call (tens of milliseconds): the progress bar moves between calls
 
 
 def _chunks(runs: int, n_steps: int):
-    """Slices of runs, each one call of the parallel kernel: small enough for a live
-    progress bar (about 50 updates, each at least ~2 M steps a thread) and for Ctrl-C
-    to be seen within a fraction of a second (at most MAX_CHUNK_STEPS a thread, unless
-    one run alone is longer), large enough that the threads stay busy."""
+    """Slices of runs, each one call of the parallel kernel: about MAX_CHUNK_STEPS a thread
+    (fewer only where that leaves fewer than about 50 updates of the progress bar, never
+    less than one run a thread), large enough that the hand-over to the kernel thread (about
+    0.5 ms a call) costs little and the threads stay busy. Ctrl-C does not wait for a chunk:
+    the kernels look at their stop flag between runs and steps."""
     threads = _threads()
     steps = max(n_steps, 1)
     for_progress = min(math.ceil(runs / 50), threads * max(1, math.floor(MAX_CHUNK_STEPS / steps)))
-    per_chunk = max(threads, for_progress, math.ceil(threads * 2e6 / steps))
+    per_chunk = max(threads, for_progress, math.ceil(threads * MAX_CHUNK_STEPS / steps))
     per_chunk = math.ceil(per_chunk / threads) * threads
     for lo in range(0, runs, per_chunk):
         yield lo, min(lo + per_chunk, runs)
