@@ -178,6 +178,25 @@ def _row_interval(seg, r, y):
     return lo, hi
 
 
+@hot
+def _capsule_rows(seg, r, n, rows):
+    """The pixel rows ``(lo, hi)``, both included, whose centres the capsule (the segment, radius
+    ``r`` [cells]) can reach on a map of ``rows`` pixel rows, ``n`` a cell."""
+    lo = max(0, int(math.ceil((min(seg.ay, seg.by) - r) * n - 0.5)))
+    hi = min(rows - 1, int(math.floor((max(seg.ay, seg.by) + r) * n - 0.5)))
+    return lo, hi
+
+
+@hot
+def _row_columns(seg, r, n, yc, cols):
+    """The pixel columns ``(lo, hi)``, both included, whose centres on the row at height ``yc``
+    lie in the capsule; empty (``lo > hi``) when the row misses it."""
+    lo, hi = _row_interval(seg, r, yc)
+    if lo > hi:
+        return 0, -1
+    return max(0, int(math.ceil(lo * n - 0.5))), min(cols - 1, int(math.floor(hi * n - 0.5)))
+
+
 @kernel
 def _sort_tail(values, start, stop):
     """Sort ``values[start:stop]`` in place (insertion sort: the runs a capsule adds are short)."""
@@ -206,15 +225,10 @@ def cut_capsule(lawn, n, tally, seg, r, exact_times):
     dx = seg.bx - ax
     dy = seg.by - ay
     length = math.hypot(dx, dy)
-    row_lo = max(0, int(math.ceil((min(ay, seg.by) - r) * n - 0.5)))
-    row_hi = min(cut_map.shape[0] - 1, int(math.floor((max(ay, seg.by) + r) * n - 0.5)))
+    row_lo, row_hi = _capsule_rows(seg, r, n, cut_map.shape[0])
     for py in range(row_lo, row_hi + 1):
         yc = (py + 0.5) / n
-        lo, hi = _row_interval(seg, r, yc)
-        if lo > hi:
-            continue
-        col_lo = max(0, int(math.ceil(lo * n - 0.5)))
-        col_hi = min(cut_map.shape[1] - 1, int(math.floor(hi * n - 0.5)))
+        col_lo, col_hi = _row_columns(seg, r, n, yc, cut_map.shape[1])
         for px in range(col_lo, col_hi + 1):
             if cut_map[py, px] or not lawn[py // n, px // n]:
                 continue
@@ -253,15 +267,10 @@ def _capsule_pass(lawn, n, tally, seg, r, after, until):
     dx = seg.bx - seg.ax
     dy = seg.by - seg.ay
     length = math.hypot(dx, dy)
-    row_lo = max(0, int(math.ceil((min(seg.ay, seg.by) - r) * n - 0.5)))
-    row_hi = min(cut_map.shape[0] - 1, int(math.floor((max(seg.ay, seg.by) + r) * n - 0.5)))
+    row_lo, row_hi = _capsule_rows(seg, r, n, cut_map.shape[0])
     for py in range(row_lo, row_hi + 1):
         yc = (py + 0.5) / n
-        lo, hi = _row_interval(seg, r, yc)
-        if lo > hi:
-            continue
-        col_lo = max(0, int(math.ceil(lo * n - 0.5)))
-        col_hi = min(cut_map.shape[1] - 1, int(math.floor(hi * n - 0.5)))
+        col_lo, col_hi = _row_columns(seg, r, n, yc, cut_map.shape[1])
         for px in range(col_lo, col_hi + 1):
             if not lawn[py // n, px // n]:
                 continue
