@@ -63,7 +63,7 @@ from .seeds import resolve_seed, run_seeds
 __all__ = [
     "DAY_S", "DEFAULT_CUTTING_HEIGHT_MM", "DEFAULT_GROWTH_MM_PER_DAY", "DEFAULT_MAX_HEIGHT_MM", "WEEKDAYS",
     "Grass", "GrowthResult", "Schedule", "grow", "growth_potential", "hours_for_share", "hours_summary",
-    "steady_state",
+    "seasonal_temperatures", "steady_state",
 ]
 
 DAY_S = DAY  # [s]
@@ -96,8 +96,50 @@ def growth_potential(temperature_c, optimum_c: float = COOL_SEASON_OPTIMUM_C, sp
         The growth potential in (0, 1], 1 at the optimum.
     """
     t = np.asarray(temperature_c, dtype=float)
-    gp = np.exp(-0.5 * ((t - optimum_c) / spread_c) ** 2)
+    z = (t - optimum_c) / spread_c
+    gp = _elementwise(math.exp, -0.5 * (z * z))  # the same bits on every CPU (docs/model.md, "Reproducibility")
     return float(gp) if gp.ndim == 0 else gp
+
+
+def seasonal_temperatures(day_of_year, mean_c: float, amplitude_c: float, peak_day: float, year_days: float = 365):
+    """A year's daily mean temperatures as one cosine: ``mean + amplitude cos(2 pi (day - peak) / year_days)``.
+
+    Parameters
+    ----------
+    day_of_year : int or array_like
+        Days of the year (0 = 1 January).
+    mean_c, amplitude_c : float
+        The annual mean and the amplitude [°C]: the warmest day is ``mean + amplitude``.
+    peak_day : float
+        The warmest day of the year (0 = 1 January).
+    year_days : float
+        Days in the year.
+
+    Returns
+    -------
+    float or ndarray
+        Daily mean temperatures [°C], one per day given.
+
+    Examples
+    --------
+    >>> seasonal_temperatures(196, 7.5, 11.2, 196)  # 15 July, the warmest day
+    18.7
+    """
+    days = np.asarray(day_of_year, dtype=float)
+    phase = 2 * math.pi * (days - peak_day) / year_days
+    t = mean_c + amplitude_c * _elementwise(math.cos, phase)  # the same bits on every CPU
+    return float(t) if t.ndim == 0 else t
+
+
+def _elementwise(function, values: np.ndarray) -> np.ndarray:
+    """``function`` (one of :mod:`math`'s) of every element: the C library's result, whatever the CPU.
+
+    NumPy's own ``exp``/``cos`` choose a vectorised routine for the CPU at run time (an AVX-512
+    one differs from the C library's in the last bit), and these values feed a simulation, so
+    they are taken from the C library one by one (a season is a few hundred values).
+    """
+    values = np.asarray(values, dtype=float)
+    return np.fromiter(map(function, values.ravel()), dtype=float, count=values.size).reshape(values.shape)
 
 
 @dataclass(frozen=True)

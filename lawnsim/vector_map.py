@@ -423,7 +423,9 @@ def _annular_sector(centre, radius: float, width: float, from_deg: float, to_deg
     """A band ``width`` wide centred on a circular arc, ends cut along radii (a pie slice if it reaches the centre)."""
     steps = max(8, math.ceil(abs(to_deg - from_deg) / 360 * 4 * QUAD_SEGMENTS))
     theta = np.radians(np.linspace(from_deg, to_deg, steps + 1))
-    unit = np.column_stack([np.cos(theta), np.sin(theta)])
+    # math's cos and sin, not NumPy's: NumPy picks a vectorised routine for the CPU (an AVX-512 one
+    # differs in the last bit), and a vertex one bit off could move a cell across the outline
+    unit = np.array([(math.cos(t), math.sin(t)) for t in theta])
     outer = np.asarray(centre) + (radius + width / 2) * unit
     inner_radius = radius - width / 2
     if abs(to_deg - from_deg) == 360:  # a whole ring
