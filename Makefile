@@ -5,6 +5,9 @@ BEFORE ?= 5fe447e
 VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# NumPy without its AVX-512 code paths, for the tests and the notebooks: the tables and outputs
+# they compare are then computed as on any other x86-64 CPU (README, "Reproducibility").
+AS_ANY_CPU = NPY_DISABLE_CPU_FEATURES="$$($(BIN)/python scripts/avx512_features.py)"
 
 .PHONY: run test test-fast lab benchmark notebooks report clean
 
@@ -21,11 +24,11 @@ run: $(STAMP)
 
 ## test: the whole test suite (what CI runs), notebooks included
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(AS_ANY_CPU) $(BIN)/python -m pytest
 
 ## test-fast: everything but the tests marked slow (the notebooks' rerun, the cache, long statistics)
 test-fast: $(STAMP)
-	$(BIN)/python -m pytest -m "not slow"
+	$(AS_ANY_CPU) $(BIN)/python -m pytest -m "not slow"
 
 ## benchmark: speed figures of the kernels
 benchmark: $(STAMP)
@@ -35,7 +38,7 @@ benchmark: $(STAMP)
 
 ## notebooks: re-execute notebooks/NN-*.ipynb in place (stored outputs and data/ tables)
 notebooks: $(STAMP)
-	$(BIN)/python scripts/run_notebooks.py
+	$(AS_ANY_CPU) $(BIN)/python scripts/run_notebooks.py
 
 ## report: rebuild report/report.md and report/figures/ from the tables in data/
 report: $(STAMP)

@@ -15,6 +15,18 @@ if os.environ.get("CI"):
 MAPS = Path(__file__).resolve().parent.parent / "maps"
 
 
+def pytest_report_header(config):
+    """Which of NumPy's CPU code paths this run takes (`make test` disables the AVX-512 ones)."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_features__
+    except ImportError:  # NumPy < 2
+        from numpy.core._multiarray_umath import __cpu_features__
+    avx512 = sorted(name for name, on in __cpu_features__.items() if on and (name.startswith("AVX512") or name == "X86_V4"))
+    disabled = os.environ.get("NPY_DISABLE_CPU_FEATURES", "").split()
+    return (f"NumPy CPU paths: AVX-512 {'in use: ' + ' '.join(avx512) if avx512 else 'not in use'}"
+            f" (NPY_DISABLE_CPU_FEATURES={' '.join(disabled) or 'unset'})")
+
+
 @pytest.fixture(scope="session")
 def maps_dir() -> Path:
     return MAPS

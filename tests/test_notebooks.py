@@ -3,9 +3,11 @@
 The main test re-executes every notebook under *strict* nbval (each code cell's
 outputs compared with the stored ones, after tests/nbval_sanitize.cfg) in a
 subprocess, with the notebooks' tables redirected to a temporary folder, then
-checks that the tables are the ones committed in data/: a CSV summary byte for
-byte, a Parquet table by its content (every column's name, type and values, bit
-for bit), since a Parquet file's bytes also hold the version of pyarrow that wrote it.
+checks that the tables are the ones committed in data/ by their content (every
+column's name, type and values; a Parquet file's bytes also hold the version of
+pyarrow that wrote it): exactly, but for float columns, which may differ across
+CPUs in their last bits and must agree within tests_support.ACROSS_MACHINES_RTOL
+(README, "Reproducibility").
 """
 
 import os
@@ -15,11 +17,13 @@ import sys
 from pathlib import Path
 
 import nbformat
+import numpy as np
 import pandas as pd
 import pytest
 from nbval.plugin import get_sanitize_patterns
 
 from lawnsim.files import read_table
+from tests_support import ACROSS_MACHINES_RTOL, table_differences
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb"))
@@ -81,19 +85,20 @@ def test_the_notebooks_are_there():
 
 
 def assert_same_table(written: Path, committed: Path) -> None:
-    """A CSV table byte for byte; a Parquet table by content: columns, dtypes and every value exactly."""
-    message = f"data/{committed.name} is not what {TABLES[committed.name]} computes: rerun scripts/run_notebooks.py"
-    if committed.suffix == ".csv":
-        assert written.read_bytes() == committed.read_bytes(), message
+    """The same table by content: columns, dtypes and values exactly, float values within the rule."""
+    if written.read_bytes() == committed.read_bytes():
         return
-    try:
-        pd.testing.assert_frame_equal(read_table(written), read_table(committed), check_exact=True)
-    except AssertionError as err:
-        raise AssertionError(f"{message}\n{err}") from None
+    problems = table_differences(read_table(written), read_table(committed))
+    assert not problems, (f"data/{committed.name} is not what {TABLES[committed.name]} computes "
+                          f"(rerun scripts/run_notebooks.py): " + "; ".join(problems))
 
 
-@pytest.mark.parametrize("name", ["dt_n_sweep.parquet", "cutting_width.csv"])
-def test_a_table_differs_if_one_value_does(tmp_path, name):
+def _float_column(frame) -> str:
+    return next(c for c in frame.columns if frame[c].dtype.kind == "f" and (frame[c].abs() > 1e-3).all())
+
+
+@pytest.mark.parametrize("name", ["dt_n_sweep.parquet", "cutting_width.csv", "growth_season.csv"])
+def test_a_table_differs_if_one_value_does_beyond_the_rule(tmp_path, name):
     committed = ROOT / "data" / name
     written = tmp_path / name
     frame = read_table(committed)
@@ -108,10 +113,36 @@ def test_a_table_differs_if_one_value_does(tmp_path, name):
     if name.endswith(".parquet"):
         assert written.read_bytes() != committed.read_bytes()
     assert_same_table(written, committed)
-    frame.loc[7, "n"] += 1  # one whole number, one row
-    write(frame)
-    with pytest.raises(AssertionError, match=f"data/{name} is not what"):
+    column = _float_column(frame)
+    row = len(frame) // 2
+    value = frame.loc[row, column]
+    one_ulp = frame.copy()
+    one_ulp.loc[row, column] = np.nextafter(value, np.inf)  # another CPU's exp: within the rule
+    write(one_ulp)
+    assert written.read_bytes() != committed.read_bytes()
+    assert_same_table(written, committed)
+    beyond = frame.copy()
+    beyond.loc[row, column] = value * (1 + 10 * ACROSS_MACHINES_RTOL)
+    write(beyond)
+    with pytest.raises(AssertionError, match=rf"data/{name} is not what .*column '{column}', row {row}: "
+                                             r".* relative difference 1e-11 > 1e-12 \(1 rows beyond it\)"):
         assert_same_table(written, committed)
+    whole = frame.copy()
+    whole_column = next(c for c in frame.columns if frame[c].dtype.kind in "iu")
+    whole.loc[7, whole_column] += 1  # one whole number, one row: exact
+    write(whole)
+    with pytest.raises(AssertionError, match=rf"column '{whole_column}', row 7: .*not a float column: exact"):
+        assert_same_table(written, committed)
+
+
+def test_nan_and_infinity_must_stand_in_the_same_rows():
+    committed = pd.DataFrame({"t99_h": [1.0, np.inf, np.nan], "runs": [1, 2, 3]})
+    assert table_differences(committed.copy(), committed) == []
+    moved = committed.assign(t99_h=[1.0, np.nan, np.inf])
+    assert table_differences(moved, committed) == ["column 't99_h', row 1: nan where inf is committed"]
+    assert table_differences(committed[["runs", "t99_h"]], committed)[0].startswith("columns ['runs', 't99_h']")
+    assert table_differences(committed.astype({"runs": float}), committed) == [
+        "column 'runs': dtype float64 where int64 is committed"]
 
 
 @pytest.mark.slow
@@ -150,6 +181,9 @@ def test_stored_as_one_clean_top_to_bottom_run(path):
     for cell in cells:
         assert "execution" not in cell.metadata  # no timestamps: reruns diff cleanly
         kinds = {(o.output_type, o.get("name")) for o in cell.outputs}
+        streams = [(a.get("name"), b.get("name")) for a, b in zip(cell.outputs, cell.outputs[1:])
+                   if a.output_type == b.output_type == "stream"]
+        assert all(a != b for a, b in streams), f"one stream in two outputs (run_notebooks joins them): {cell.source}"
         assert ("error", None) not in kinds and ("stream", "stderr") not in kinds, cell.source
         if "NBVAL_IGNORE_OUTPUT" in cell.source:  # only the animation, whose HTML has random ids
             assert "to_jshtml" in cell.source
