@@ -11,8 +11,10 @@ ipykernel, whatever kernelspecs are installed elsewhere), with the working
 directory set to ``notebooks/`` and a fixed environment (inline matplotlib
 backend, progress bars off). Execution timestamps are not recorded, and the
 random element id that matplotlib gives each ``to_jshtml()`` animation is
-replaced by one derived from the animation's content, so a rerun that computes
-the same results leaves the files byte for byte unchanged. The script prints
+replaced by one derived from the animation's content, and consecutive outputs
+of one stream are joined (how prints are split into messages depends on
+timing), so a rerun that computes the same results leaves the files byte for
+byte unchanged. The script prints
 each notebook's run time and exits with status 1 if any notebook fails (a
 failed notebook is not rewritten).
 """
@@ -76,6 +78,7 @@ def execute(path: Path) -> float:
     client.preprocess(notebook, {"metadata": {"path": str(path.parent)}}, km=manager)
     elapsed = time.perf_counter() - start
     strip_volatile_metadata(notebook)
+    coalesce_streams(notebook)
     stable_animation_ids(notebook)
     nbformat.validate(notebook)
     nbformat.write(notebook, path)
@@ -88,6 +91,26 @@ def strip_volatile_metadata(notebook) -> None:
     for cell in notebook.cells:
         cell.metadata.pop("execution", None)
         cell.metadata.pop("ExecuteTime", None)
+
+
+def coalesce_streams(notebook) -> None:
+    """Join consecutive outputs of one stream into one output.
+
+    How a cell's prints are split into stream messages depends on when the kernel
+    flushes (a print just before a long computation may arrive alone), so without
+    this two runs that print the same text can store different outputs.
+    """
+    for cell in notebook.cells:
+        joined = []
+        for output in cell.get("outputs", []):
+            previous = joined[-1] if joined else None
+            if (output.output_type == "stream" and previous is not None and previous.output_type == "stream"
+                    and previous.name == output.name):
+                previous.text += output.text
+            else:
+                joined.append(output)
+        if "outputs" in cell:
+            cell.outputs = joined
 
 
 def stable_animation_ids(notebook) -> None:
