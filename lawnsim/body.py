@@ -21,7 +21,6 @@ the same grid, so passages narrower than the body are impassable for all of them
 from __future__ import annotations
 
 import math
-import numbers
 import weakref
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -31,6 +30,7 @@ import numpy as np
 from ._kernels.space import flood, squared_gaps
 from .coverage import pixels_per_cell
 from .maps import GroundMap
+from .options import OPTIONS
 
 __all__ = [
     "MAX_BODY_CELLS", "BodyError", "Workspace", "check_body_radius", "configuration_space", "cuttable_lawn", "workspace",
@@ -119,13 +119,8 @@ class Workspace:
 
 
 def check_body_radius(body_radius) -> float:
-    """``body_radius`` [m] as a float, or TypeError/ValueError naming it (finite, >= 0)."""
-    if isinstance(body_radius, bool) or not isinstance(body_radius, numbers.Real):
-        raise TypeError(f"body_radius must be a number of metres, got {body_radius!r}")
-    value = float(body_radius)
-    if not math.isfinite(value) or value < 0:
-        raise ValueError(f"body_radius must be a finite number of metres >= 0, got {body_radius!r}")
-    return value
+    """``body_radius`` [m] as a float, or TypeError/ValueError naming it (its range: :data:`lawnsim.options.OPTIONS`)."""
+    return OPTIONS["body_radius"].check(body_radius)
 
 
 def configuration_space(lawn: np.ndarray, radius_cells: float) -> np.ndarray:

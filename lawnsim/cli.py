@@ -265,8 +265,9 @@ def _strategy_list(text: str) -> list[str]:
 
 def _add_run_options(cmd, *, default_hours: float, default_runs: int, default_model: str) -> None:
     """Options shared by ``simulate`` and ``compare``: duration, motion, mower, seeds."""
+    from .defaults import DEFAULT_DT, DEFAULT_N, MOWER_SPEED
+    from .options import add_cli_options
     from .seeds import MAX_RUNS, SEED_LIMIT
-    from .defaults import CUTTING_MODELS, DEFAULT_CUTTING_WIDTH, DEFAULT_DT, DEFAULT_N, MOWER_SPEED
 
     duration = cmd.add_mutually_exclusive_group()
     duration.add_argument("--hours", type=_time_in("h"), help=f"simulated time [h] (default {default_hours:g} h)")
@@ -284,28 +285,11 @@ def _add_run_options(cmd, *, default_hours: float, default_runs: int, default_mo
                      help="master seed (default: fresh, printed)")
     cmd.add_argument("--runs", type=_whole(1, MAX_RUNS, " runs per call"), default=default_runs,
                      help=f"independent runs, at most {MAX_RUNS:,} (default %(default)s)")
-    cmd.add_argument(
-        "--cutting-model", choices=CUTTING_MODELS, default=default_model,
-        help="point: the pixel of each trace point (the seed model); disc: a cutter --cutting-width wide "
-        "(default %(default)s)",
-    )
-    cmd.add_argument(
-        "--cutting-width", type=_positive("m"), metavar="W",
-        help=f"cutting width [m] of the disc model (default {DEFAULT_CUTTING_WIDTH})",
-    )
+    add_cli_options(cmd, ("cutting_model", "cutting_width", "body_radius", "edge_every"),
+                    defaults={"cutting_model": default_model})
     cmd.add_argument(
         "--battery", type=_battery, metavar="RUN_MIN,CHARGE_MIN",
         help="battery and charging station at the start, e.g. 70,60 (minutes of cutting, of charging)",
-    )
-    cmd.add_argument(
-        "--body-radius", type=_positive_or_zero("m"), default=0.0, metavar="R",
-        help="radius [m] of the mower's body, a disc that never overlaps an obstacle (default 0: a point); "
-        "its centre keeps within one pixel (1/n m) of where the body would touch",
-    )
-    cmd.add_argument(
-        "--edge-every", type=_whole(0), default=0, metavar="K",
-        help="an edge pass along the boundary of the reachable lawn opens the first session and every K-th "
-        "after it (a session starts at each departure from the station; default 0: never)",
     )
     _add_driving_options(cmd)
     _add_mower_option(cmd)
@@ -314,32 +298,10 @@ def _add_run_options(cmd, *, default_hours: float, default_runs: int, default_mo
 
 def _add_driving_options(cmd) -> None:
     """The driving options (lawnsim.driving; docs/model.md, "Driving"), each off by default."""
-    from .driving import BOUNCE_RULES
+    from .options import DRIVING_OPTIONS, add_cli_options
 
     group = cmd.add_argument_group("driving (docs/model.md, \"Driving\"; every option off by default)")
-    group.add_argument(
-        "--bounce", choices=BOUNCE_RULES, default="uniform",
-        help="new heading at an obstacle: uniform (a random heading, the seed model), reflect (mirrored in the "
-        "wall, plus --bounce-jitter), turn (turned left or right by an angle in --turn-range) (default %(default)s)",
-    )
-    group.add_argument("--bounce-jitter", type=_angle(180.0), metavar="DEG",
-                       help="uniform jitter [deg] either way of --bounce reflect, 0-180 (default 0)")
-    group.add_argument("--turn-range", type=_turn_range, metavar="LO,HI",
-                       help="turn angle range [deg] of --bounce turn, 0 <= LO <= HI <= 360 (default 90,270)")
-    group.add_argument("--turn-rate", type=_positive_or_zero("1/m"), default=0.0, metavar="PER_M",
-                       help="random turns while driving [1/m]: a uniform new heading after an exponential distance "
-                       "(default 0: none)")
-    group.add_argument("--curvature", type=_any_number("1/m"), default=0.0, metavar="PER_M",
-                       help="wheel imbalance [1/m]: the heading turns by this many radians a metre, positive to the "
-                       "left (default 0)")
-    group.add_argument("--heading-noise", type=_positive_or_zero("rad/sqrt(m)"), default=0.0,
-                       metavar="RAD_PER_SQRT_M", help="heading diffusion [rad/sqrt(m)] (default 0)")
-    group.add_argument("--slip", type=_slip, metavar="RATE,LENGTH,FACTOR",
-                       help="slip episodes: RATE per metre [1/m], LENGTH of ground each [m], at FACTOR of the speed "
-                       "(0-1], e.g. 0.01,2,0.5 (default none)")
-    group.add_argument("--turn-speed", type=_positive("deg/s"), metavar="DEG_PER_S",
-                       help="rotation speed [deg/s] of turns at bounces and random turns, which then take time "
-                       "standing still (default: instant)")
+    add_cli_options(group, DRIVING_OPTIONS)
 
 
 def _add_mower_option(cmd) -> None:
@@ -354,8 +316,9 @@ def _add_mower_option(cmd) -> None:
 
 
 # the CLI's options a preset sets (their dests are the library's names; --dt/--exact give dt)
-_PRESET_DESTS = ("n", "v", "cutting_model", "cutting_width", "battery", "body_radius", "edge_every", "bounce",
-                 "bounce_jitter", "turn_range", "turn_rate", "curvature", "heading_noise", "slip", "turn_speed")
+_PRESET_DESTS = ("n", "v", "cutting_model", "cutting_width", "battery", "body_radius", "edge_every",
+                 "bounce", "bounce_jitter", "turn_range", "turn_rate", "curvature", "heading_noise", "slip",
+                 "turn_speed")  # = (n, v, cutting_model, cutting_width, battery, *lawnsim.options.MOWER_OPTIONS)
 
 
 def _apply_mower(parser, argv: list[str], args) -> None:
@@ -398,76 +361,28 @@ def _given_dests(sub, argv: list[str]) -> set[str]:
         sub._defaults.update(saved_defaults)
 
 
-def _any_number(unit: str):
-    """Any finite number in ``unit`` (a curvature may be negative: turning right)."""
-    def parse(text: str) -> float:
-        return _number(text, unit)
-
-    parse.__name__ = f"number of {_UNIT_NAMES.get(unit, unit)}"
-    return parse
-
-
-def _angle(limit: float):
-    """An angle [deg] in ``[0, limit]``."""
-    def parse(text: str) -> float:
-        value = _number(text, "deg")
-        if value < 0:
-            raise argparse.ArgumentTypeError(f"must be >= 0 degrees, got {text.strip()[:40]}")
-        if value > limit:
-            raise argparse.ArgumentTypeError(f"must be <= {limit:g} degrees, got {text.strip()[:40]}")
-        return value
-
-    parse.__name__ = "angle in degrees"
-    return parse
-
-
-def _turn_range(text: str) -> tuple[float, float]:
-    parts = [part.strip() for part in text.split(",")]
-    if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f"must be LO,HI in degrees, e.g. 90,270; got {_shown(text)}")
-    lo, hi = (_number(part, "deg") for part in parts)
-    if not 0 <= lo <= hi <= 360:
-        raise argparse.ArgumentTypeError(f"must have 0 <= LO <= HI <= 360 degrees, got {_shown(text)}")
-    return lo, hi
-
-
-def _slip(text: str):
-    from .driving import Slip
-
-    try:
-        return Slip.parse(text)
-    except ValueError as err:
-        raise argparse.ArgumentTypeError(str(err)) from None
-
-
 def _driving_options(args) -> dict:
-    """The driving options as keyword arguments of simulate/run_many, checked as the library checks them,
-    with the CLI's option names in the message."""
-    if args.bounce_jitter is not None and args.bounce != "reflect":
-        raise UsageError("--bounce-jitter goes with --bounce reflect")
-    if args.turn_range is not None and args.bounce != "turn":
-        raise UsageError("--turn-range goes with --bounce turn")
-    options = dict(bounce=args.bounce, bounce_jitter=args.bounce_jitter, turn_range=args.turn_range,
-                   turn_rate=args.turn_rate, curvature=args.curvature, heading_noise=args.heading_noise,
-                   slip=args.slip, turn_speed=args.turn_speed)
-    _driving_settings(args, options)
-    return options
+    """The driving options of the command line, as keyword arguments of simulate/run_many.
+
+    Checked once a command: each flag's value by argparse (through :data:`lawnsim.options.OPTIONS`),
+    the rules that join two of them here, in the flags' names."""
+    if not hasattr(args, "checked_driving"):
+        from .driving import driving_settings
+        from .options import DRIVING_OPTIONS
+
+        if args.bounce_jitter is not None and args.bounce != "reflect":
+            raise UsageError("--bounce-jitter goes with --bounce reflect")
+        if args.turn_range is not None and args.bounce != "turn":
+            raise UsageError("--turn-range goes with --bounce turn")
+        options = {name: getattr(args, name) for name in DRIVING_OPTIONS}
+        args.checked_driving = options, driving_settings(**options)
+    return dict(args.checked_driving[0])
 
 
-def _driving_settings(args, options=None):
+def _driving_settings(args):
     """The checked :class:`lawnsim.driving.Driving` of the command line."""
-    from .driving import driving_settings
-
-    if options is None:
-        options = _driving_options(args)
-    try:
-        return driving_settings(**options)
-    except ValueError as err:  # name the option as the user typed it
-        message = str(err)
-        for name in ("turn_rate", "curvature", "heading_noise"):
-            if message.startswith(name + " "):
-                raise UsageError("--" + name.replace("_", "-") + message[len(name):]) from None
-        raise UsageError(message) from None
+    _driving_options(args)
+    return args.checked_driving[1]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -573,6 +488,7 @@ def _share(text: str) -> float:
 
 def _add_grow_command(commands) -> None:
     from .defaults import DEFAULT_CUTTING_WIDTH, DEFAULT_N, MOWER_SPEED
+    from .options import add_cli_options
     from .strategies import STRATEGIES
 
     grow = commands.add_parser(
@@ -605,20 +521,14 @@ def _add_grow_command(commands) -> None:
     grow.add_argument("--seed", type=_whole(0), default=None, help="master seed (default: fresh, printed)")
     grow.add_argument("--n", type=_whole(1), default=DEFAULT_N, help="pixels per metre (default %(default)s)")
     grow.add_argument("--v", type=_positive("m/s"), default=MOWER_SPEED, help="speed [m/s] (default %(default)s)")
-    grow.add_argument("--cutting-width", type=_positive("m"), default=DEFAULT_CUTTING_WIDTH, metavar="W",
-                      help="width of the cutting disc [m] (default %(default)s)")
+    add_cli_options(grow, ("cutting_width",), defaults={"cutting_width": DEFAULT_CUTTING_WIDTH})  # the disc's
     battery = grow.add_mutually_exclusive_group()
     battery.add_argument("--battery", type=_battery, default="70,60", metavar="RUN_MIN,CHARGE_MIN",
                          help="battery (default 70,60)")
     battery.add_argument("--no-battery", action="store_true", help="a mower that never charges")
     grow.add_argument("--strategy", choices=[name for name, s in STRATEGIES.items() if s.exact], default="random",
                       help="movement strategy (default %(default)s)")
-    grow.add_argument("--body-radius", type=_positive_or_zero("m"), default=0.0, metavar="R",
-                      help="radius [m] of the mower's body, as in simulate (default 0: a point); the strip along the "
-                      "walls its cutter never reaches counts as lawn and grows uncut")
-    grow.add_argument("--edge-every", type=_whole(0), default=0, metavar="K",
-                      help="an edge pass opens the first session and every K-th after it, as in simulate "
-                      "(default 0: never)")
+    add_cli_options(grow, ("body_radius", "edge_every"))
     _add_driving_options(grow)
     _add_mower_option(grow)
     grow.add_argument("--find-hours", type=_share, metavar="SHARE",

@@ -36,18 +36,16 @@ turn_speed : float or None
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
+
+from .options import MAX_RATE, MAX_SLIP_LENGTH_M, OPTIONS, Range
 
 __all__ = ["BOUNCE_RULES", "DEFAULT_TURN_RANGE", "Driving", "Slip", "chord_length_m", "driving_settings"]
 
 BOUNCE_RULES = ("uniform", "reflect", "turn")
 DEFAULT_TURN_RANGE = (90.0, 270.0)  # [deg] an assumption: Husqvarna's (older generation's) exit sector, docs/sources.md §1.4
-MAX_CURVATURE = 10.0  # [1/m] a turning radius of 0.1 m, smaller than any mower
-MAX_HEADING_NOISE = 10.0  # [rad/sqrt(m)] a heading fully random within centimetres
-MAX_RATE = 100.0  # [1/m] a random turn or a slip episode every centimetre
 CHORD_TOLERANCE_M = 0.001  # [m] how far a chord of an exact curved path may stray from its arc
 CHORD_MAX_M = 1.0  # [m] the longest chord of an exact path whose heading drifts
 
@@ -62,9 +60,13 @@ class Slip:
     factor: float
 
     def __post_init__(self):
-        _number_in("slip rate", self.rate_per_m, 0.0, MAX_RATE, low_open=True)
-        _number_in("slip length", self.length_m, 0.0, math.inf, low_open=True)
-        _number_in("slip factor", self.factor, 0.0, 1.0, low_open=True)
+        for name, part, bounds in (("rate_per_m", "rate", Range(0.0, MAX_RATE, low_open=True)),
+                                   ("length_m", "length", Range(0.0, MAX_SLIP_LENGTH_M, low_open=True)),
+                                   ("factor", "factor", Range(0.0, 1.0, low_open=True))):
+            try:
+                object.__setattr__(self, name, bounds.check(getattr(self, name)))
+            except (TypeError, ValueError) as err:
+                raise type(err)(f"slip {part} {err}") from None
 
     @classmethod
     def parse(cls, text: str) -> "Slip":
@@ -175,79 +177,33 @@ def driving_settings(
     slip : Slip, (rate_per_m, length_m, factor), str or None
         Slip episodes; ``"0.01,2,0.5"`` is parsed.
     turn_speed : float or None
-        Rotation speed [deg/s], > 0; ``None`` or 0 for instant turns.
+        Rotation speed [deg/s], in (0, 1e6]; ``None`` or 0 for instant turns.
+
+    Each range is the option's in :data:`lawnsim.options.OPTIONS`, which checks it.
 
     Raises
     ------
     ValueError, TypeError
         For an option out of range or one that does not go with the bounce rule, naming it.
     """
-    if bounce not in BOUNCE_RULES:
-        raise ValueError(f"bounce must be one of {', '.join(BOUNCE_RULES)}; got {bounce!r}")
-    jitter = 0.0
-    if bounce_jitter is not None:
-        if bounce != "reflect":
-            raise ValueError(f"bounce_jitter applies to the reflect bounce only (bounce is {bounce!r})")
-        jitter = _number_in("bounce_jitter", bounce_jitter, 0.0, 180.0)
-    turn_range_deg = None
+    option = OPTIONS
+    bounce = option["bounce"].check(bounce)
+    if bounce_jitter is not None and bounce != "reflect":
+        raise ValueError(f"bounce_jitter applies to the reflect bounce only (bounce is {bounce!r})")
     if turn_range is not None and bounce != "turn":
         raise ValueError(f"turn_range applies to the turn bounce only (bounce is {bounce!r})")
-    if bounce == "turn":
-        turn_range_deg = _turn_range(DEFAULT_TURN_RANGE if turn_range is None else turn_range)
-    if slip is not None and not isinstance(slip, Slip):
-        if isinstance(slip, (tuple, list)):
-            if len(slip) != 3:
-                raise ValueError(f"slip must be (rate_per_m, length_m, factor), got {slip!r}")
-            slip = Slip(*slip)
-        else:
-            slip = Slip.parse(slip)
-    speed = None
-    if turn_speed is not None:
-        speed = _number_in("turn_speed", turn_speed, 0.0, math.inf)
-        if speed == 0.0:
-            speed = None
+    jitter = option["bounce_jitter"].check(bounce_jitter)
+    turn_range_deg = option["turn_range"].check(DEFAULT_TURN_RANGE if turn_range is None else turn_range)
     return Driving(
         bounce=bounce,
-        bounce_jitter_deg=jitter,
-        turn_range_deg=turn_range_deg,
-        turn_rate_per_m=_number_in("turn_rate", turn_rate, 0.0, MAX_RATE),
-        curvature_per_m=_number_in("curvature", curvature, -MAX_CURVATURE, MAX_CURVATURE),
-        heading_noise=_number_in("heading_noise", heading_noise, 0.0, MAX_HEADING_NOISE),
-        slip=slip,
-        turn_speed_deg_s=speed,
+        bounce_jitter_deg=0.0 if jitter is None else jitter,
+        turn_range_deg=turn_range_deg if bounce == "turn" else None,
+        turn_rate_per_m=option["turn_rate"].check(turn_rate),
+        curvature_per_m=option["curvature"].check(curvature),
+        heading_noise=option["heading_noise"].check(heading_noise),
+        slip=option["slip"].check(slip),
+        turn_speed_deg_s=option["turn_speed"].check(turn_speed),
     )
-
-
-def _turn_range(value) -> tuple[float, float]:
-    if isinstance(value, str):
-        parts = [p.strip() for p in value.split(",")]
-        try:
-            value = tuple(float(p) for p in parts)
-        except ValueError:
-            raise ValueError(f"turn_range must be LO,HI in degrees (e.g. 90,270), got {value!r}") from None
-    try:
-        lo, hi = value
-    except (TypeError, ValueError):
-        raise ValueError(f"turn_range must be a pair LO,HI in degrees (e.g. 90,270), got {value!r}") from None
-    lo = _number_in("turn_range", lo, 0.0, 360.0)
-    hi = _number_in("turn_range", hi, 0.0, 360.0)
-    if lo > hi:
-        raise ValueError(f"turn_range must have LO <= HI, got {lo:g},{hi:g}")
-    return lo, hi
-
-
-def _number_in(name: str, value, low: float, high: float, low_open: bool = False) -> float:
-    """``value`` as a float in ``[low, high]`` (``(low, high]`` with ``low_open``), or a one-line error naming it."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
-    if value < low or value > high or (low_open and value == low):
-        left = "(" if low_open else "["
-        right = f"{high:g}]" if math.isfinite(high) else "inf)"
-        raise ValueError(f"{name} must lie in {left}{low:g}, {right}, got {value:g}")
-    return value
 
 
 def chord_length_m(driving: Driving, tolerance_m: float = CHORD_TOLERANCE_M, longest_m: float = CHORD_MAX_M) -> float:

@@ -24,6 +24,7 @@ from .battery import Battery
 from .coverage import pixels_needed
 from .defaults import DEFAULT_DT, MAX_REDRAWS, MOWER_SPEED
 from .driving import driving_settings
+from .options import takes_driving_options
 from .inputs import (
     behaviour_record,
     call_kernel,
@@ -48,6 +49,7 @@ DEFAULT_LEVELS = (0.5, 0.9, 0.95, 0.99)
 PROGRESS_DELAY_S = 2.0  # a progress bar appears only for batches that take longer than this
 
 
+@takes_driving_options
 def run_many(
     ground: GroundMap,
     duration_s: float,
@@ -68,14 +70,7 @@ def run_many(
     progress: bool = True,
     max_redraws: int = MAX_REDRAWS,
     seeds=None,
-    bounce: str = "uniform",
-    bounce_jitter: float | None = None,
-    turn_range=None,
-    turn_rate: float = 0.0,
-    curvature: float = 0.0,
-    heading_noise: float = 0.0,
-    slip=None,
-    turn_speed: float | None = None,
+    **driving,
 ) -> pd.DataFrame:
     """Simulate ``runs`` independent runs in parallel and tabulate their coverage.
 
@@ -145,7 +140,7 @@ def run_many(
     """
     params = check_parameters(ground, duration_s, dt, n, v)
     duration_s, dt, n, v, n_steps = params.duration_s, params.dt, params.n, params.v, params.n_steps
-    driving = driving_settings(bounce, bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip, turn_speed)
+    driving = driving_settings(**driving)
     model = mower_settings(cutting_model, cutting_width, battery, strategy, dt, body_radius, edge_every, driving)
     max_redraws = check_max_redraws(max_redraws)
     master, seeds = run_seeds(seed, runs) if seeds is None else (None, _explicit_seeds(seeds, runs, seed))
@@ -352,6 +347,7 @@ def physical_bound_s(ground: GroundMap, swath_m: float, v: float = MOWER_SPEED) 
     return ground.lawn_area / (swath_m * v)
 
 
+@takes_driving_options
 def compare_strategies(
     ground: GroundMap,
     duration_s: float,
@@ -368,14 +364,7 @@ def compare_strategies(
     body_radius: float = 0.0,
     edge_every: int = 0,
     progress: bool = True,
-    bounce: str = "uniform",
-    bounce_jitter: float | None = None,
-    turn_range=None,
-    turn_rate: float = 0.0,
-    curvature: float = 0.0,
-    heading_noise: float = 0.0,
-    slip=None,
-    turn_speed: float | None = None,
+    **driving,
 ) -> pd.DataFrame:
     """Time to 90 % and 99 % coverage, efficiency and overlap of each strategy on one map.
 
@@ -415,9 +404,8 @@ def compare_strategies(
     """
     from .strategies import STRATEGIES, get_strategy
 
-    driving = driving_settings(bounce, bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip, turn_speed)
-    options = dict(bounce=bounce, bounce_jitter=bounce_jitter, turn_range=turn_range, turn_rate=turn_rate,
-                   curvature=curvature, heading_noise=heading_noise, slip=slip, turn_speed=turn_speed)
+    options = driving
+    driving = driving_settings(**options)
     master, _ = run_seeds(seed, runs)  # checks seed and runs before anything runs
     n = check_parameters(ground, duration_s, dt, n, v).n
     if strategies is None:  # all of them; with exact motion those that have an exact form (not the spiral),

@@ -56,6 +56,7 @@ from .inputs import (
     machine_record, motion_record, plan_record, trapped_error,
 )
 from .maps import GroundMap
+from .options import DRIVING_OPTIONS, OPTIONS, takes_driving_options
 from .mower import mower_settings
 from .planning import distance_tree
 from .seeds import resolve_seed, run_seeds
@@ -445,6 +446,7 @@ class GrowthResult:
         })
 
 
+@takes_driving_options
 def grow(
     ground: GroundMap,
     duration_s: float,
@@ -470,14 +472,7 @@ def grow(
     cutting_model: str = "disc",
     body_radius: float = 0.0,
     edge_every: int = 0,
-    bounce: str = "uniform",
-    bounce_jitter: float | None = None,
-    turn_range=None,
-    turn_rate: float = 0.0,
-    curvature: float = 0.0,
-    heading_noise: float = 0.0,
-    slip=None,
-    turn_speed: float | None = None,
+    **driving,
 ) -> GrowthResult:
     """Simulate ``runs`` independent runs of grass growth and mowing, in parallel.
 
@@ -552,21 +547,16 @@ def grow(
                  strategy=strategy, cutting_width=cutting_width, battery=battery, sample_every_s=sample_every_s,
                  thresholds_mm=thresholds_mm, quantiles=quantiles, window_start_s=window_start_s,
                  frame_times_s=frame_times_s, progress=progress, max_redraws=max_redraws, hours=None, dt=dt,
-                 cutting_model=cutting_model, body_radius=body_radius, edge_every=edge_every, bounce=bounce,
-                 bounce_jitter=bounce_jitter, turn_range=turn_range, turn_rate=turn_rate, curvature=curvature,
-                 heading_noise=heading_noise, slip=slip, turn_speed=turn_speed)
+                 cutting_model=cutting_model, body_radius=body_radius, edge_every=edge_every, **driving)
 
 
-DRIVING_OPTIONS = ("bounce", "bounce_jitter", "turn_range", "turn_rate", "curvature", "heading_noise", "slip",
-                   "turn_speed")
 BASE_COLUMNS = ("strategy", "cutting_model", "cutting_width", "battery_run_min", "battery_charge_min")
 """The columns of :meth:`lawnsim.mower.Mower.columns` that every mower has (the rest: options not at their defaults)."""
 
 MOWER_OPTIONS = {
     "n": DEFAULT_N, "v": MOWER_SPEED, "strategy": "random", "cutting_width": DEFAULT_CUTTING_WIDTH, "battery": True,
-    "max_redraws": MAX_REDRAWS, "dt": None, "cutting_model": "disc", "body_radius": 0.0, "edge_every": 0,
-    "bounce": "uniform", "bounce_jitter": None, "turn_range": None, "turn_rate": 0.0, "curvature": 0.0,
-    "heading_noise": 0.0, "slip": None, "turn_speed": None,
+    "max_redraws": MAX_REDRAWS, "dt": None, "cutting_model": "disc",
+    **{name: OPTIONS[name].default for name in ("body_radius", "edge_every", *DRIVING_OPTIONS)},
 }
 """The mower's keyword arguments of :func:`grow` (and :func:`hours_for_share`) and their defaults."""
 

@@ -10,16 +10,14 @@ describe it with :meth:`Mower.columns`. Each option defaults to the seed model
 
 from __future__ import annotations
 
-import math
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
 
 from .battery import Battery
-from .body import check_body_radius
 from .driving import Driving
-from .defaults import CUTTING_MODELS, DEFAULT_CUTTING_WIDTH
+from .defaults import DEFAULT_CUTTING_WIDTH
+from .options import OPTIONS, option_columns
 from .strategies import STRATEGIES, Strategy, get_strategy
 from .theory import effective_width_point
 
@@ -94,19 +92,14 @@ class Mower:
         The options added since the first tables are columns only when they are not at their
         defaults, so that the tables of a mower without them stay what they were: the driving
         options (:meth:`lawnsim.driving.Driving.columns`), ``body_radius`` [m] and ``edge_every``."""
-        columns = {
+        return {
             "strategy": self.strategy.name,
             "cutting_model": self.cutting_model,
             "cutting_width": np.nan if self.cutting_width is None else self.cutting_width,
             "battery_run_min": np.nan if self.battery is None else self.battery.run_min,
             "battery_charge_min": np.nan if self.battery is None else self.battery.charge_min,
-            **self.driving.columns(),
+            **option_columns(self.body_radius, self.edge_every, self.driving),
         }
-        if self.body_radius != 0.0:
-            columns["body_radius"] = self.body_radius
-        if self.edge_every != 0:
-            columns["edge_every"] = self.edge_every
-        return columns
 
 
 def mower_settings(cutting_model="point", cutting_width=None, battery=None, strategy="random", dt=0.1,
@@ -131,22 +124,20 @@ def mower_settings(cutting_model="point", cutting_width=None, battery=None, stra
     chosen = strategy if isinstance(strategy, Strategy) else get_strategy(strategy)
     if dt is None and not chosen.exact:
         raise ValueError(f"the {chosen.name} strategy needs a time step (dt), not exact motion")
-    if cutting_model not in CUTTING_MODELS:
-        raise ValueError(f"cutting_model must be one of {', '.join(CUTTING_MODELS)}; got {cutting_model!r}")
+    cutting_model = OPTIONS["cutting_model"].check(cutting_model)
     if cutting_model == "point":
         if cutting_width is not None:
             raise ValueError("cutting_width applies to the disc cutting model only (use cutting_model='disc')")
     else:
-        cutting_width = _positive("cutting_width", DEFAULT_CUTTING_WIDTH if cutting_width is None else cutting_width)
+        cutting_width = OPTIONS["cutting_width"].check(DEFAULT_CUTTING_WIDTH if cutting_width is None else cutting_width)
     if battery is True:
         battery = Battery()
     elif battery is False:
         battery = None
     elif battery is not None and not isinstance(battery, Battery):
         battery = Battery(*battery) if isinstance(battery, (tuple, list)) else Battery.parse(battery)
-    body_radius = check_body_radius(body_radius)
-    if isinstance(edge_every, bool) or not isinstance(edge_every, numbers.Integral) or edge_every < 0:
-        raise ValueError(f"edge_every must be a whole number >= 0 (0: no edge pass), got {edge_every!r}")
+    body_radius = OPTIONS["body_radius"].check(body_radius)
+    edge_every = OPTIONS["edge_every"].check(edge_every)
     driving = Driving() if driving is None else driving
     if not isinstance(driving, Driving):
         raise TypeError(f"driving must be a Driving (see lawnsim.driving.driving_settings), got {type(driving).__name__}")
@@ -155,15 +146,4 @@ def mower_settings(cutting_model="point", cutting_width=None, battery=None, stra
             f"the {chosen.name} strategy follows a planned route: the driving options "
             f"({driving.label()}) apply to the random, greedy and spiral strategies"
         )
-    return Mower(cutting_model, cutting_width, battery, chosen, body_radius, int(edge_every), driving)
-
-
-def _positive(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
-    if value <= 0:
-        raise ValueError(f"{name} must be > 0, got {value}")
-    return value
+    return Mower(cutting_model, cutting_width, battery, chosen, body_radius, edge_every, driving)

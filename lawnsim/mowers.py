@@ -38,6 +38,7 @@ import numpy as np
 
 from .battery import Battery
 from .driving import Slip
+from .options import DRIVING_OPTIONS  # a planned route (boustrophedon) takes none of them
 
 __all__ = ["AUTOMOWER_310", "AUTOMOWER_315", "FIGURES", "PRESETS", "MowerPreset", "get_preset", "merge_options"]
 
@@ -51,9 +52,6 @@ LABELS = ("source:", "derived:", "assumption:", "numerical:")
 """How an entry of :attr:`MowerPreset.sources` begins: a published figure, one computed from others, an
 assumption, or a numerical setting of the simulation (not a property of the mower)."""
 
-DRIVING_OPTIONS = ("bounce", "bounce_jitter", "turn_range", "turn_rate", "curvature", "heading_noise", "slip",
-                   "turn_speed")
-"""The options a planned route (``boustrophedon``) takes none of (``docs/model.md``, "Driving")."""
 
 
 @dataclass(frozen=True)

@@ -28,6 +28,7 @@ from .battery import Battery
 from .coverage import NEVER
 from .defaults import DEFAULT_DT, MAX_REDRAWS, MOWER_SPEED
 from .driving import driving_settings
+from .options import takes_driving_options
 from .inputs import (
     SHORT_STEPS,
     MemoryLimitError,
@@ -55,6 +56,7 @@ __all__ = ["MemoryLimitError", "SimulationResult", "TrappedError", "simulate"]
 EVENT_ROWS = 1 << 12  # events kept before a run is repeated with room for all it counted
 
 
+@takes_driving_options
 def simulate(
     ground: GroundMap,
     duration_s: float,
@@ -71,14 +73,7 @@ def simulate(
     edge_every: int = 0,
     keep_trace: bool = True,
     max_redraws: int = MAX_REDRAWS,
-    bounce: str = "uniform",
-    bounce_jitter: float | None = None,
-    turn_range=None,
-    turn_rate: float = 0.0,
-    curvature: float = 0.0,
-    heading_noise: float = 0.0,
-    slip=None,
-    turn_speed: float | None = None,
+    **driving,
 ) -> SimulationResult:
     """Simulate one run on ``ground``: the seed model by default.
 
@@ -128,29 +123,13 @@ def simulate(
         Keep the trace (16 bytes a step); the coverage is the same without it.
     max_redraws : int
         Blocked headings in a row after which the robot counts as trapped.
-    bounce : {"uniform", "reflect", "turn"}
-        The new heading at an obstacle (``docs/model.md``, "Driving"): ``"uniform"``
-        (the seed model), ``"reflect"`` (mirrored in the wall met, plus a uniform jitter
-        of ``bounce_jitter`` degrees either way), ``"turn"`` (turned left or right by an
-        angle drawn uniformly from ``turn_range`` degrees, default 90–270).
-    bounce_jitter : float, optional
-        Jitter [deg] of ``"reflect"``, in [0, 180]; default 0.
-    turn_range : (float, float) or str, optional
-        ``(lo, hi)`` [deg] of ``"turn"``, ``0 <= lo <= hi <= 360``.
-    turn_rate : float
-        Random turns while driving [1/m] (a uniform new heading after an exponential
-        distance); 0 for none.
-    curvature : float
-        Wheel imbalance [1/m]: the heading turns by ``curvature`` rad a metre (positive
-        to the left).
-    heading_noise : float
-        Heading diffusion [rad/sqrt(m)].
-    slip : Slip, (rate_per_m, length_m, factor), str or None
-        Slip episodes (:class:`lawnsim.driving.Slip`): ``rate_per_m`` a metre,
-        ``length_m`` of ground each, at ``factor`` of the speed.
-    turn_speed : float or None
-        Rotation speed [deg/s] of turns at bounces and random turns, which then take
-        time standing still; ``None`` for instant turns.
+    bounce, bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip, turn_speed
+        The driving options (``docs/model.md``, "Driving"), each off by default: the bounce
+        rule (``"uniform"``, the seed model's; ``"reflect"`` with a jitter [deg]; ``"turn"``
+        by an angle in ``turn_range`` [deg]), random turns [1/m], curvature [1/m], heading
+        noise [rad/sqrt(m)], slip episodes (``(rate_per_m, length_m, factor)``) and the
+        turning speed [deg/s]. Their units, ranges and defaults are in
+        :data:`lawnsim.options.OPTIONS` (``docs/options.md``).
 
     Returns
     -------
@@ -180,7 +159,7 @@ def simulate(
     >>> disc = lawnsim.simulate(ground, 600, dt=None, cutting_model="disc", seed=1)
     """
     params = check_parameters(ground, duration_s, dt, n, v)
-    driving = driving_settings(bounce, bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip, turn_speed)
+    driving = driving_settings(**driving)
     mower = mower_settings(cutting_model, cutting_width, battery, strategy, params.dt, body_radius, edge_every, driving)
     seed = resolve_seed(seed)
     max_redraws = check_max_redraws(max_redraws)

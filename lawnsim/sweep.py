@@ -75,6 +75,7 @@ from .battery import Battery
 from .experiments import DEFAULT_LEVELS, level_column, run_many
 from .files import atomic_write, read_table
 from .maps import GroundMap, read_map
+from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, option_columns
 from .seeds import SEED_LIMIT, run_seeds
 from .strategies import STRATEGIES
 
@@ -102,8 +103,6 @@ TASK_SECONDS = 1.0  # target duration of one task [s]
 SECONDS_PER_STEP = {"point": 1.5e-8, "disc": 3.5e-7, "exact": 4.0e-8}
 # the realistic mower's later options (body, edge pass, driving): in the spec's digest and as table columns only
 # where a point sets them off their defaults, so that the sweeps and tables without them stay what they were
-MOWER_OPTIONS = ("body_radius", "edge_every", "bounce", "bounce_jitter", "turn_range", "turn_rate", "curvature",
-                 "heading_noise", "slip", "turn_speed")
 RUN_OPTIONS = ("dt", "n", "v", "strategy", "cutting_model", "cutting_width", "battery", "max_redraws", *MOWER_OPTIONS)
 POINT_OPTIONS = (*RUN_OPTIONS, "duration_s", "checkpoints_s", "runs")
 # run_many's per-point columns (the same on every row of a batch), in its order
@@ -166,7 +165,7 @@ class SweepSpec:
         names = {}
         for point in self.points:
             names.update(dict.fromkeys(_mower_columns(point.options)))
-        order = list(_OPTION_COLUMN_ORDER)
+        order = list(OPTION_COLUMNS)
         return tuple(sorted((c for c in names if c not in self.label_columns), key=order.index))
 
     @property
@@ -326,9 +325,12 @@ def _option(key: str, value, where: str):
     """Check and normalise one option's value (battery -> Battery or None, times -> floats)."""
     if key == "dt":
         return None if value is None else _number(value, where, low=0.0, strict=True)
-    if key in ("v", "cutting_width"):
-        if key == "cutting_width" and value is None:
-            return None
+    if key in OPTIONS:  # the mower's options (lawnsim.options)
+        try:
+            return OPTIONS[key].check(value, spelled=f"{where}:")
+        except (TypeError, ValueError) as err:
+            raise SweepSpecError(str(err)) from None
+    if key == "v":
         return _number(value, where, low=0.0, strict=True)
     if key == "duration_s":
         return _number(value, where, low=0.0)
@@ -338,10 +340,6 @@ def _option(key: str, value, where: str):
         if value not in STRATEGIES:
             raise SweepSpecError(f"{where}: unknown strategy {value!r}; choose from {', '.join(STRATEGIES)}")
         return value
-    if key == "cutting_model":
-        if value not in ("point", "disc"):
-            raise SweepSpecError(f"{where}: cutting_model is 'point' or 'disc', got {value!r}")
-        return value
     if key == "battery":
         if value is None or value is False:
             return None
@@ -350,8 +348,6 @@ def _option(key: str, value, where: str):
         if isinstance(value, Battery):
             return value
         raise SweepSpecError(f"{where}: expected a lawnsim.Battery, True/False or None, got {value!r}")
-    if key in MOWER_OPTIONS:
-        return _mower_option(key, value, where)
     if key == "checkpoints_s":
         if isinstance(value, dict):
             unknown = [k for k in value if k not in ("every", "until")]
@@ -366,62 +362,12 @@ def _option(key: str, value, where: str):
     raise SweepSpecError(f"{where}: unknown option")  # pragma: no cover - keys are checked before
 
 
-def _mower_option(key: str, value, where: str):
-    """Check and normalise one of :data:`MOWER_OPTIONS` (turn_range -> a pair of floats, slip -> Slip)."""
-    from .driving import BOUNCE_RULES, Slip
-
-    if key == "body_radius":
-        return _number(value, where, low=0.0)
-    if key == "edge_every":
-        return _whole(value, where, 0)
-    if key == "bounce":
-        if value not in BOUNCE_RULES:
-            raise SweepSpecError(f"{where}: bounce is one of {', '.join(BOUNCE_RULES)}, got {value!r}")
-        return value
-    if key in ("bounce_jitter", "turn_speed"):
-        return None if value is None else _number(value, where, low=0.0)
-    if key in ("turn_rate", "heading_noise"):
-        return _number(value, where, low=0.0)
-    if key == "curvature":
-        return _number(value, where, low=-math.inf)
-    if key == "turn_range":
-        if value is None:
-            return None
-        if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 2:
-            raise SweepSpecError(f"{where}: expected a pair [lo, hi] of degrees, got {value!r}")
-        return tuple(_number(v, where, low=0.0) for v in value)
-    if value is None or isinstance(value, Slip):  # slip
-        return value
-    try:
-        if isinstance(value, str):
-            return Slip.parse(value)
-        if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 3:
-            raise ValueError(f"expected [rate_per_m, length_m, factor], got {value!r}")
-        return Slip(*(_number(v, where, low=0.0) for v in value))
-    except ValueError as err:
-        raise SweepSpecError(f"{where}: {err}") from None
-
-
-_OPTION_COLUMN_ORDER = (  # run_many's order of the columns of MOWER_OPTIONS (lawnsim.mower.Mower.columns)
-    "bounce", "bounce_jitter_deg", "turn_range_deg", "turn_rate_per_m", "curvature_per_m",
-    "heading_noise_rad_per_sqrt_m", "slip_rate_per_m", "slip_length_m", "slip_factor", "turn_speed_deg_s",
-    "body_radius", "edge_every",
-)
-_OPTION_COLUMN_DEFAULTS = {"bounce": "uniform", "turn_rate_per_m": 0.0, "curvature_per_m": 0.0,
-                           "heading_noise_rad_per_sqrt_m": 0.0, "body_radius": 0.0, "edge_every": 0}
-
-
 def _mower_columns(options: dict) -> dict:
     """The columns :func:`run_many` adds for the options of :data:`MOWER_OPTIONS` not at their default."""
     from .driving import driving_settings
 
-    driving = driving_settings(*(options[key] for key in MOWER_OPTIONS[2:]))
-    columns = driving.columns()
-    if options["body_radius"] != 0.0:
-        columns["body_radius"] = options["body_radius"]
-    if options["edge_every"] != 0:
-        columns["edge_every"] = options["edge_every"]
-    return columns
+    driving = driving_settings(**{key: options[key] for key in DRIVING_OPTIONS})
+    return option_columns(options["body_radius"], options["edge_every"], driving)
 
 
 def _point(k: int, grounds: dict, labels: dict, merged: dict, master) -> Point:
@@ -1005,7 +951,7 @@ class SweepFolder:
                   **{c: columns.get(c) for c in POINT_COLUMNS}, "master_seed": point.master_seed}
         if self.spec.option_columns:
             own = _mower_columns(point.options)
-            values.update({c: own.get(c, _OPTION_COLUMN_DEFAULTS.get(c)) for c in self.spec.option_columns})
+            values.update({c: own.get(c, OPTION_COLUMNS.get(c)) for c in self.spec.option_columns})
         values["map"] = point.map
         arrays = []
         for field in schema:
@@ -1174,9 +1120,8 @@ def run(
     **options
         ``run_many`` options for every point (dt, n, v, strategy,
         cutting_model, cutting_width, battery, max_redraws, and the body, edge
-        pass and driving options: body_radius, edge_every, bounce,
-        bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip,
-        turn_speed; e.g. ``**lawnsim.mowers.AUTOMOWER_310.options()``).
+        pass and driving options of :data:`lawnsim.options.MOWER_OPTIONS`;
+        e.g. ``**lawnsim.mowers.AUTOMOWER_310.options()``).
 
     Returns
     -------

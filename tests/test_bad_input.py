@@ -90,6 +90,14 @@ CLI_CASES = [
                                                 "the unit is hours)"),
     (["simulate", "{simple}", "--dt", "0.1s"], "the unit is seconds"),
     (["simulate", "{simple}", "--cutting-model", "disc", "--cutting-width", "22cm"], "the unit is metres"),
+    # a width of 4e18 m made the disc's pixel radius wrap (0.00 % cut): every width has a bound
+    (["simulate", "{simple}", "--cutting-model", "disc", "--cutting-width", "1e308"],
+     "argument --cutting-width: must lie in (0, 100], got 1e308"),
+    (["simulate", "{simple}", "--cutting-model", "disc", "--cutting-width", "4e18"],
+     "argument --cutting-width: must lie in (0, 100], got 4e18"),
+    (["simulate", "{simple}", "--edge-every", "18446744073709551615"],  # was a numba TypingError
+     "argument --edge-every: must be a whole number in [0, 1,000,000], got 18446744073709551615"),
+    (["simulate", "{simple}", "--body-radius", "1e160"], "argument --body-radius: must lie in [0, 100], got 1e160"),
     (["simulate", "{simple}", "--v", "0.3m/s"], "the unit is metres a second"),
     (["simulate", "{simple}", "--hours", ""], "argument --hours: not a number: ''"),
     (["simulate", "{simple}", "--checkpoints", "1h,"], "argument --checkpoints: an empty time in '1h,'"),
@@ -132,7 +140,6 @@ EXTREME_BUT_FINE = [
     ["simulate", "{simple}", "--minutes", "1", "--exact", "--v", "1e-320"],  # was a RuntimeWarning on stderr
     ["simulate", "{simple}", "--seconds", "0", "--dt", "1e-300", "--battery", "70,60"],  # was an OverflowError
     ["simulate", "{simple}", "--minutes", "1", "--battery", "1e306,1e306"],
-    ["simulate", "{simple}", "--minutes", "1", "--cutting-model", "disc", "--cutting-width", "1e308"],
 ]
 
 

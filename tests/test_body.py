@@ -148,7 +148,7 @@ def test_body_that_fits_nowhere_is_refused_naming_the_option(simple):
     # simple's widest clear space is its bottom 2 m: a body 2.6 m across cannot stand anywhere
     with pytest.raises(BodyError, match=r"body_radius = 1.3 m: the body fits nowhere"):
         simulate(simple, 60, body_radius=1.3, n=5)
-    with pytest.raises(ValueError, match="body_radius must be a finite number of metres >= 0"):
+    with pytest.raises(ValueError, match=r"body_radius must lie in \[0, 100\], got -0.1"):
         simulate(simple, 60, body_radius=-0.1)
     with pytest.raises(TypeError, match="body_radius must be a number"):
         simulate(simple, 60, body_radius="0.2")
@@ -161,7 +161,7 @@ def test_too_fine_a_grid_is_refused_before_allocating(small_house):
         run_many(small_house, 60, runs=2, body_radius=0.25, n=80, progress=False)
 
 
-@pytest.mark.parametrize("value, message", [(-1, "edge_every must be a whole number >= 0"),
+@pytest.mark.parametrize("value, message", [(-1, r"edge_every must be a whole number in \[0, 1,000,000\], got -1"),
                                             (1.5, "edge_every must be a whole number"),
                                             (True, "edge_every must be a whole number")])
 def test_bad_edge_every(simple, value, message):
@@ -539,11 +539,11 @@ def test_cli_body_and_edge_pass(capsys, maps_dir):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--body-radius", "-1"], "lawnsim: error: argument --body-radius: must be >= 0, got -1"),
+    (["--body-radius", "-1"], "lawnsim: error: argument --body-radius: must lie in [0, 100], got -1"),
     (["--body-radius", "x"], "lawnsim: error: argument --body-radius: not a number: 'x'"),
     (["--body-radius", "1.3"], "lawnsim: error: body_radius = 1.3 m: the body fits nowhere on the lawn around the "
                                "start of 'simple'"),
-    (["--edge-every", "-1"], "lawnsim: error: argument --edge-every: must be >= 0, got -1"),
+    (["--edge-every", "-1"], "lawnsim: error: argument --edge-every: must be a whole number in [0, 1,000,000], got -1"),
     (["--edge-every", "1.5"], "lawnsim: error: argument --edge-every: not a whole number: '1.5'"),
     (["--body-radius", "0.2", "--n", "2000"], "lawnsim: error: body_radius = 0.2 m moves the mower on a grid of one "
                                               "cell per coverage pixel: n = 2000 gives"),

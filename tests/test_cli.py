@@ -160,7 +160,7 @@ def test_realistic_mower_options(capsys, maps_dir):
         (["--battery", "70"], "argument --battery: expected RUN_MIN,CHARGE_MIN in minutes"),
         (["--battery", "0,60"], "argument --battery: RUN_MIN must be > 0 min, got 0"),
         (["--exact", "--dt", "1"], "argument --dt: not allowed with argument --exact"),
-        (["--cutting-model", "disc", "--cutting-width", "-1"], "argument --cutting-width: must be > 0"),
+        (["--cutting-model", "disc", "--cutting-width", "-1"], "argument --cutting-width: must lie in (0, 100], got -1"),
     ],
 )
 def test_bad_mower_options(capsys, maps_dir, argv, message):

@@ -461,8 +461,8 @@ def test_compare_strategies_takes_the_options_and_leaves_out_planned_routes(simp
     (dict(slip="0.1,2"), ValueError, "slip must be RATE_PER_M,LENGTH_M,FACTOR"),
     (dict(slip=(0.1, 2, 1.5)), ValueError, r"slip factor must lie in \(0, 1\]"),
     (dict(slip=(0, 2, 0.5)), ValueError, r"slip rate must lie in \(0, 100\]"),
-    (dict(slip=(0.1, 0, 0.5)), ValueError, r"slip length must lie in \(0, inf\)"),
-    (dict(turn_speed=-5), ValueError, r"turn_speed must lie in \[0, inf\)"),
+    (dict(slip=(0.1, 0, 0.5)), ValueError, r"slip length must lie in \(0, 1,000,000\]"),
+    (dict(turn_speed=-5), ValueError, r"turn_speed must lie in \[0, 1,000,000\], got -5"),
     (dict(strategy="boustrophedon", turn_speed=30), ValueError, "follows a planned route"),
 ])
 def test_bad_driving_options_are_refused_naming_them(simple, kwargs, error, match):
@@ -483,13 +483,13 @@ def test_mower_keeps_the_driving_options():
 @pytest.mark.parametrize("argv,message", [
     (["--bounce-jitter", "30"], "--bounce-jitter goes with --bounce reflect"),
     (["--turn-range", "90,270"], "--turn-range goes with --bounce turn"),
-    (["--bounce", "reflect", "--bounce-jitter", "200"], "argument --bounce-jitter: must be <= 180 degrees"),
-    (["--bounce", "turn", "--turn-range", "270,90"], "argument --turn-range: must have 0 <= LO <= HI <= 360"),
+    (["--bounce", "reflect", "--bounce-jitter", "200"], "argument --bounce-jitter: must lie in [0, 180], got 200"),
+    (["--bounce", "turn", "--turn-range", "270,90"], "argument --turn-range: must have LO <= HI, got 270,90"),
     (["--bounce", "spin"], "argument --bounce: invalid choice"),
-    (["--curvature", "20"], "--curvature must lie in [-10, 10]"),
-    (["--heading-noise", "-1"], "argument --heading-noise: must be >= 0"),
-    (["--slip", "1,2"], "argument --slip: slip must be RATE_PER_M,LENGTH_M,FACTOR"),
-    (["--turn-speed", "0"], "argument --turn-speed: must be > 0"),
+    (["--curvature", "20"], "argument --curvature: must lie in [-10, 10], got 20"),
+    (["--heading-noise", "-1"], "argument --heading-noise: must lie in [0, 10], got -1"),
+    (["--slip", "1,2"], "argument --slip: must be RATE_PER_M,LENGTH_M,FACTOR"),
+    (["--turn-speed", "-5"], "argument --turn-speed: must lie in [0, 1,000,000], got -5"),  # 0: instant, as in Python
     (["--strategy", "boustrophedon", "--turn-rate", "0.1"], "follows a planned route"),
 ])
 def test_cli_refuses_bad_driving_options_in_one_line(maps_dir, capsys, argv, message):

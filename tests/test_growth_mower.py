@@ -72,8 +72,8 @@ def test_options_given_at_their_defaults_change_nothing(simple):
 @pytest.mark.parametrize(("kwargs", "message"), [
     (dict(dt=0.1), "grass growth runs exact motion only: dt must be None, got 0.1"),
     (dict(cutting_model="point"), "grass growth runs the disc cutter only"),
-    (dict(body_radius=-0.1), "body_radius must be a finite number of metres >= 0"),
-    (dict(edge_every=-1), "edge_every must be a whole number >= 0"),
+    (dict(body_radius=-0.1), r"body_radius must lie in \[0, 100\], got -0.1"),
+    (dict(edge_every=-1), r"edge_every must be a whole number in \[0, 1,000,000\], got -1"),
     (dict(bounce="bouncy"), "bounce must be one of uniform, reflect, turn"),
     (dict(bounce_jitter=10.0), "bounce_jitter applies to the reflect bounce only"),
     (dict(heading_noise=11.0), "heading_noise must lie in"),
@@ -212,13 +212,13 @@ def test_cli_grow_options_override_the_preset(maps_dir, tmp_path, capsys):
 
 @pytest.mark.parametrize(("argv", "message"), [
     (["--mower", "automower-999"], "argument --mower: invalid choice: 'automower-999'"),
-    (["--body-radius", "-1"], "argument --body-radius: must be >= 0, got -1"),
+    (["--body-radius", "-1"], "argument --body-radius: must lie in [0, 100], got -1"),
     (["--edge-every", "-2"], "argument --edge-every"),
     (["--bounce-jitter", "10"], "--bounce-jitter goes with --bounce reflect"),
     (["--mower", "automower-310", "--bounce-jitter", "10"], "--bounce-jitter goes with --bounce reflect"),
-    (["--mower", "automower-310", "--turn-range", "200,100"], "argument --turn-range: must have 0 <= LO <= HI"),
-    (["--heading-noise", "20"], "--heading-noise must lie in [0, 10], got 20"),
-    (["--slip", "1,2"], "argument --slip: slip must be RATE_PER_M,LENGTH_M,FACTOR"),
+    (["--mower", "automower-310", "--turn-range", "200,100"], "argument --turn-range: must have LO <= HI, got 200,100"),
+    (["--heading-noise", "20"], "argument --heading-noise: must lie in [0, 10], got 20"),
+    (["--slip", "1,2"], "argument --slip: must be RATE_PER_M,LENGTH_M,FACTOR"),
     (["--mower", "automower-310", "--body-radius", "40"], "the body fits nowhere on the lawn"),
 ])
 def test_cli_grow_bad_mower_options_are_one_line_and_exit_2(maps_dir, capsys, argv, message):

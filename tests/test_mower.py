@@ -207,7 +207,7 @@ def test_realistic_invariants_on_generated_maps(ground, exact, width, n, seed):
     [
         ({"cutting_model": "laser"}, "cutting_model must be one of point, disc"),
         ({"cutting_width": 0.3}, "cutting_width applies to the disc cutting model only"),
-        ({"cutting_model": "disc", "cutting_width": 0}, "cutting_width must be > 0"),
+        ({"cutting_model": "disc", "cutting_width": 0}, r"cutting_width must lie in \(0, 100\], got 0"),
         ({"battery": (0, 10)}, "battery run_min must be > 0"),
         ({"battery": (10, -1)}, "battery charge_min must be >= 0"),
         ({"dt": -1}, r"dt must be > 0 \(or None for exact motion\)"),

@@ -1,0 +1,143 @@
+"""The option schema (lawnsim.options): one declaration per option, read by the API, the CLI, sweeps and tables."""
+
+import inspect
+import math
+import re
+from pathlib import Path
+
+import pytest
+
+import lawnsim
+from lawnsim import cli, growth, mowers, sweep
+from lawnsim.cli import main
+from lawnsim.options import (DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, OptionError, OptionTypeError,
+                             Range, markdown_table)
+
+ROOT = Path(__file__).resolve().parent.parent
+API = (lawnsim.simulate, lawnsim.run_many, lawnsim.compare_strategies, lawnsim.grow)
+
+
+@pytest.mark.parametrize("name", list(OPTIONS))
+def test_every_default_is_a_value_of_its_option_and_is_its_own_check(name):
+    option = OPTIONS[name]
+    assert option.check(option.default) == option.default
+    assert option.flag == "--" + name.replace("_", "-")
+    assert option.help and "  " not in option.help
+
+
+@pytest.mark.parametrize("function", API, ids=lambda f: f.__name__)
+def test_the_api_takes_every_driving_option_with_the_schemas_default(function):
+    parameters = inspect.signature(function).parameters
+    for name in DRIVING_OPTIONS:
+        assert parameters[name].kind is inspect.Parameter.KEYWORD_ONLY
+        assert parameters[name].default == OPTIONS[name].default
+    for name in ("body_radius", "edge_every"):
+        assert parameters[name].default == OPTIONS[name].default
+
+
+@pytest.mark.parametrize("function", API, ids=lambda f: f.__name__)
+def test_an_unknown_keyword_is_pythons_type_error(simple, function):
+    with pytest.raises(TypeError, match=rf"^{function.__name__}\(\) got an unexpected keyword argument 'bounce_jiter'$"):
+        function(simple, 60, bounce_jiter=3)
+
+
+def test_the_lists_that_name_options_are_the_schemas():
+    assert DRIVING_OPTIONS == ("bounce", "bounce_jitter", "turn_range", "turn_rate", "curvature", "heading_noise",
+                               "slip", "turn_speed")
+    assert sweep.MOWER_OPTIONS == MOWER_OPTIONS and mowers.DRIVING_OPTIONS == DRIVING_OPTIONS
+    assert cli._PRESET_DESTS == ("n", "v", "cutting_model", "cutting_width", "battery", *MOWER_OPTIONS)
+    assert {name: growth.MOWER_OPTIONS[name] for name in MOWER_OPTIONS} == {n: OPTIONS[n].default for n in MOWER_OPTIONS}
+    assert set(sweep.RUN_OPTIONS) >= set(OPTIONS)
+
+
+@pytest.mark.parametrize(("value", "spelled", "kind", "message"), [
+    (-1, None, OptionError, "body_radius must lie in [0, 100], got -1"),
+    (100.5, "grid.body_radius:", OptionError, "grid.body_radius: must lie in [0, 100], got 100.5"),
+    (math.inf, None, OptionError, "body_radius must be finite, got inf"),
+    (10**400, None, OptionError, "body_radius must be finite, got 1000000000..."),
+    ("0.2", None, OptionTypeError, "body_radius must be a number, got '0.2'"),
+    (True, None, OptionTypeError, "body_radius must be a number, got True"),
+    (100.00000000000001, None, OptionError, "body_radius must lie in [0, 100], got 100.00000000000001"),
+])
+def test_a_refused_value_is_one_line_naming_the_option_as_spelled_never_rounded(value, spelled, kind, message):
+    with pytest.raises(kind) as caught:
+        OPTIONS["body_radius"].check(value, spelled)
+    assert str(caught.value).startswith(message.removesuffix("..."))
+    assert isinstance(caught.value, ValueError)  # a wrong kind is a TypeError and a ValueError
+
+
+@pytest.mark.parametrize(("name", "value", "message"), [
+    ("edge_every", 2**64, "edge_every must be a whole number in [0, 1,000,000], got 18446744073709551616"),
+    ("edge_every", 2.0, "edge_every must be a whole number in [0, 1,000,000], got 2"),
+    ("cutting_width", 0, "cutting_width must lie in (0, 100], got 0"),
+    ("cutting_width", 4e18, "cutting_width must lie in (0, 100], got 4e+18"),
+    ("curvature", -10.5, "curvature must lie in [-10, 10], got -10.5"),
+    ("turn_speed", 2e6, "turn_speed must lie in [0, 1,000,000], got 2000000"),
+    ("slip", (0.1, 2, 0), "slip factor must lie in (0, 1], got 0"),
+    ("slip", "1,2", "slip must be RATE_PER_M,LENGTH_M,FACTOR (e.g. 0.01,2,0.5), got '1,2'"),
+    ("turn_range", (200, 100), "turn_range must have LO <= HI, got 200,100"),
+    ("bounce", "bounc", "bounce must be one of uniform, reflect, turn; got 'bounc'"),
+])
+def test_bounds_of_the_options(name, value, message):
+    with pytest.raises(OptionError, match=f"^{re.escape(message)}$"):
+        OPTIONS[name].check(value)
+
+
+def test_normalised_values():
+    assert OPTIONS["turn_speed"].check(0) is None  # 0: instant turns, as None
+    assert OPTIONS["edge_every"].check(3) == 3 and isinstance(OPTIONS["edge_every"].check(3), int)
+    assert OPTIONS["turn_range"].check("10, 20") == (10.0, 20.0)
+    assert OPTIONS["slip"].check("0.01,2,0.5") == OPTIONS["slip"].check((0.01, 2, 0.5))
+    assert Range(0, 1, low_open=True).text() == "(0, 1]" and Range().text() == "(-inf, inf)"
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["--body-radius", "1e160"], "argument --body-radius: must lie in [0, 100], got 1e160"),
+    (["--body-radius", "1e400"], "argument --body-radius: must be finite, got '1e400'"),
+    (["--cutting-model", "disc", "--cutting-width", "22 cm"],
+     "argument --cutting-width: not a number: '22 cm' (give the number alone: the unit is metres)"),
+    (["--edge-every", "3.0"], "argument --edge-every: not a whole number: '3.0'"),
+    (["--turn-speed", "fast"], "argument --turn-speed: not a number: 'fast'"),
+    (["--turn-rate", "100.000001"], "argument --turn-rate: must lie in [0, 100], got 100.000001"),
+])
+def test_cli_flags_come_from_the_schema_with_one_line_errors(capsys, maps_dir, argv, message):
+    assert main(["simulate", str(maps_dir / "simple.csv"), "--minutes", "1", *argv]) == 2
+    err = capsys.readouterr().err
+    assert err == f"lawnsim: error: {message}\n"
+
+
+@pytest.mark.parametrize("command", ["simulate", "compare", "grow"])
+def test_every_command_with_mower_options_has_every_driving_flag_with_its_help(capsys, command):
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    for name in ("body_radius", "edge_every", *DRIVING_OPTIONS):
+        assert f"{OPTIONS[name].flag} " in text
+        assert " ".join(OPTIONS[name].help.split()[:6]) in text
+
+
+def test_turn_speed_zero_on_the_cli_is_instant_turns_as_in_python(capsys, maps_dir):
+    argv = ["simulate", str(maps_dir / "simple.csv"), "--minutes", "2", "--seed", "3", "--json"]
+    assert main([*argv, "--turn-speed", "0"]) == 0
+    with_zero = capsys.readouterr().out
+    assert main(argv) == 0
+    assert capsys.readouterr().out == with_zero
+
+
+def test_sweep_keys_are_checked_by_the_schema_naming_their_place(simple):
+    with pytest.raises(sweep.SweepSpecError, match=r"^grid\.edge_every: must be a whole number in \[0, 1,000,000\], "
+                                                   r"got -1$"):
+        sweep.run({"simple": simple}, 60, grid={"edge_every": [1, -1]}, runs=1, seed=1, progress=False)
+
+
+def test_the_table_columns_of_the_options_are_declared_with_their_defaults():
+    columns = {o.column for o in OPTIONS.values() if o.column} - {"cutting_width", "cutting_model"}
+    assert columns | {"slip_rate_per_m", "slip_length_m", "slip_factor"} == set(OPTION_COLUMNS)
+    assert OPTION_COLUMNS["body_radius"] == OPTIONS["body_radius"].default
+
+
+def test_docs_options_md_holds_the_generated_table():
+    text = (ROOT / "docs" / "options.md").read_text(encoding="utf-8")
+    table = re.search(r"<!-- options:table [^>]*-->\n(.*?)<!-- /options:table -->", text, re.DOTALL)
+    assert table, "docs/options.md has lost its table markers"
+    assert table.group(1) == markdown_table(), "regenerate the table: python -c 'import lawnsim.options as o; print(o.markdown_table())'"
