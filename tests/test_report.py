@@ -90,3 +90,16 @@ def test_the_growth_rule_must_be_the_workload_sections(tmp_path):
     (data / "growth_workload.csv").write_text("\n".join(text) + "\n", encoding="utf-8")
     with pytest.raises(ReportError, match=r"growth_workload\.csv:3: column rule_99pc_2days_h: .* but workload_summary"):
         build_report(data, ROOT / "maps", tmp_path / "out")
+
+
+def test_a_value_no_section_gives_fails_loudly_and_writes_nothing(monkeypatch, tmp_path):
+    import jinja2
+
+    import lawnsim.report
+
+    real = lawnsim.report._my_map_section
+    monkeypatch.setattr(lawnsim.report, "_my_map_section",
+                        lambda summary: {k: v for k, v in real(summary).items() if k != "cv_comb"})
+    with pytest.raises(jinja2.UndefinedError, match="cv_comb"):
+        build_report(ROOT / "data", ROOT / "maps", tmp_path / "out")
+    assert not (tmp_path / "out").exists()
