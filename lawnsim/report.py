@@ -29,7 +29,7 @@ import jinja2
 import numpy as np
 import pandas as pd
 
-from .analysis import curve_rows, timer_hours, timer_table
+from .analysis import Z95, curve_rows, mean_ci, sample_sd, timer_hours, timer_table
 from .defaults import MOWER_SPEED
 from .files import read_table, staged_files
 from .maps import read_map
@@ -398,14 +398,15 @@ def _two_hours_section(sweep: pd.DataFrame, ground, figures: Path) -> dict:
     _two_hours_figures(summary, duration, figures)
     n_low, n_high = int(by_n.index.min()), int(by_n.index.max())
     dt_low, dt_high = float(by_dt.index.min()), float(by_dt.index.max())
+    mean, ci = mean_ci(ref)
     return {
         "speed": v,  # [m/s]
         "hours": duration / 3600,
         "area": ground.lawn_area,  # [m²]
         "runs": ref.size,
-        "mean": ref.mean(),
-        "sd": ref.std(),
-        "ci": 1.96 * ref.std() / math.sqrt(ref.size),  # the half-width of the mean's 95 % interval
+        "mean": mean,
+        "sd": sample_sd(ref),
+        "ci": ci,  # the half-width of the mean's 95 % interval
         "lo": ref.quantile(0.025),
         "hi": ref.quantile(0.975),
         "distance_m": v * duration,
@@ -444,7 +445,7 @@ def _two_hours_figures(summary: pd.DataFrame, duration: float, figures: Path) ->
 
     fig, ax = _figure(8.5, 5)
     for n, rows in summary.groupby("n"):
-        half = 1.96 * rows["std"] / np.sqrt(rows["size"])
+        half = Z95 * rows["std"] / np.sqrt(rows["size"])
         ax.plot(rows["dt"], 100 * rows["mean"], marker="o", label=f"N = {n}")
         ax.fill_between(rows["dt"], 100 * (rows["mean"] - half), 100 * (rows["mean"] + half), alpha=0.25)
     ax.set_xscale("log")
@@ -556,7 +557,7 @@ def _workload_figure(curves: pd.DataFrame, figures: Path) -> None:
     day = curves[curves["time_s"] <= 24 * 3600]
     for model, rows in day.groupby("model", sort=False):
         stats = rows.groupby("time_s")["coverage"].agg(["mean", "std", "size"])
-        half = 1.96 * stats["std"] / np.sqrt(stats["size"])
+        half = Z95 * stats["std"] / np.sqrt(stats["size"])
         hours = stats.index / 3600
         ax.plot(hours, 100 * stats["mean"], label=model)
         ax.fill_between(hours, 100 * (stats["mean"] - half), 100 * (stats["mean"] + half), alpha=0.25)
@@ -599,6 +600,8 @@ def _realistic_section(disc: pd.DataFrame, exact: pd.DataFrame) -> dict:
     # the largest time step from which on every smaller one is within 2 standard errors of exact motion
     within = [dt for dt in sorted(off) if all(abs(off[d]) < 2 for d in off if d <= dt)]
     dt_ref, n_ref = REFERENCE
+    width = effective_width_point(n_ref, MOWER_SPEED, dt_ref)  # [m] the seed model's at the reference (Δt, N)
+    limit = effective_width_point(n_ref, MOWER_SPEED, 1e-12)  # [m] its Δt -> 0 limit
     return {
         "hours": disc["duration_s"].iloc[0] / 3600,
         "n_lo": int(disc["n"].min()),
@@ -610,9 +613,7 @@ def _realistic_section(disc: pd.DataFrame, exact: pd.DataFrame) -> dict:
         "sd": stats["std"].mean(),
         "rows": [{**r, "se": r["std"] / math.sqrt(r["size"])} for r in stats.to_dict("records")],
         "steps": steps,
-        # the seed model's width at the reference (Δt, N), relative to its Δt -> 0 limit
-        "narrower": 1 - effective_width_point(n_ref, MOWER_SPEED, dt_ref) / effective_width_point(n_ref, MOWER_SPEED,
-                                                                                                  1e-12),
+        "narrower": 1 - width / limit,
         "within_dt": max(within) if within else None,  # [s]
     }
 
@@ -630,7 +631,10 @@ def _strategy_section(runs: pd.DataFrame, curves: pd.DataFrame, summary: pd.Data
     def t99(name: str, strategy: str) -> float:  # [s]
         return float(summary[(summary["map"] == name) & (summary["strategy"] == strategy)]["time_to_99_mean_s"].iloc[0])
 
-    best = summary.loc[summary.groupby("map")["time_to_99_mean_s"].idxmin()]
+    winners = []  # per map, the fastest strategy to 99 % against random
+    for r in summary.loc[summary.groupby("map")["time_to_99_mean_s"].idxmin()].to_dict("records"):
+        random_s = t99(r["map"], "random")
+        winners.append({**r, "random_s": random_s, "speedup": random_s / r["time_to_99_mean_s"]})
     names = list(dict.fromkeys(summary["map"]))
     greedy_gain = [t99(m, "random") / t99(m, "greedy") for m in names]
     spiral_loss = [t99(m, "spiral") / t99(m, "random") for m in names]
@@ -639,8 +643,7 @@ def _strategy_section(runs: pd.DataFrame, curves: pd.DataFrame, summary: pd.Data
     lanes = math.ceil(1.0 / width - 1e-9)  # lanes per metre row (lawnsim.planning.boustrophedon_route)
     return {
         "rows": summary.to_dict("records"),
-        "winners": [{**r, "random_s": t99(r["map"], "random"), "speedup": t99(r["map"], "random") /
-                     r["time_to_99_mean_s"]} for r in best.to_dict("records")],
+        "winners": winners,
         "lost_lo": lost.min(),  # the share of the bound the boustrophedon loses
         "lost_hi": lost.max(),
         "lanes": lanes,
