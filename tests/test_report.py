@@ -3,6 +3,7 @@
 import re
 from pathlib import Path
 
+import jinja2
 import pytest
 
 from lawnsim.cli import main
@@ -92,14 +93,22 @@ def test_the_growth_rule_must_be_the_workload_sections(tmp_path):
         build_report(data, ROOT / "maps", tmp_path / "out")
 
 
-def test_a_value_no_section_gives_fails_loudly_and_writes_nothing(monkeypatch, tmp_path):
-    import jinja2
-
+@pytest.mark.parametrize(("change", "error", "message"), [
+    (lambda data: data.pop("cv_comb"), jinja2.UndefinedError, "no attribute 'cv_comb'"),  # StrictUndefined
+    (lambda data: data.update(cv_comb="12"), ReportError, r"data: the report cannot be built .*\(ValueError"),
+])
+def test_a_value_missing_or_of_the_wrong_kind_fails_loudly_and_writes_nothing(monkeypatch, tmp_path, change, error,
+                                                                              message):
     import lawnsim.report
 
     real = lawnsim.report._my_map_section
-    monkeypatch.setattr(lawnsim.report, "_my_map_section",
-                        lambda summary: {k: v for k, v in real(summary).items() if k != "cv_comb"})
-    with pytest.raises(jinja2.UndefinedError, match="cv_comb"):
+
+    def changed(summary):
+        data = real(summary)
+        change(data)
+        return data
+
+    monkeypatch.setattr(lawnsim.report, "_my_map_section", changed)
+    with pytest.raises(error, match=message):
         build_report(ROOT / "data", ROOT / "maps", tmp_path / "out")
     assert not (tmp_path / "out").exists()
