@@ -38,9 +38,10 @@ import warnings
 
 import numpy as np
 
-from .maps import GroundMap, MapError, _cell_size, _label_regions, check_cells
+from .ground import GroundMap, MapError, check_cell_size, check_cells, label_regions
+from .map_readers import MapReader
 
-__all__ = ["DEFAULT_LEGEND", "DEFAULT_TOLERANCE", "MAX_PIXELS", "SCALE_KEY", "parse_png_map"]
+__all__ = ["DEFAULT_LEGEND", "DEFAULT_TOLERANCE", "MAX_PIXELS", "READER", "SCALE_KEY", "parse_png_map"]
 
 DEFAULT_LEGEND = {
     "lawn": ("#00ff00",),
@@ -143,7 +144,7 @@ def parse_png_map(
     if cell_size is None:
         cell, free = metres_per_pixel, lawn
     else:
-        cell = _cell_size(cell_size, source)
+        cell = check_cell_size(cell_size, source)
         free = _resample(lawn, metres_per_pixel, cell, source)
     rows, cols = free.shape
     i, j = math.floor(start_x / cell), math.floor(start_y / cell)  # GroundMap.start_square's rule
@@ -153,6 +154,11 @@ def parse_png_map(
             f"({i}, {j}), which is not lawn at cell size {cell:g} m; paint a round start blob inside the lawn"
         )
     return GroundMap(free=free, start=(start_x, start_y), name=name, source=source, cell_size=cell)
+
+
+READER = MapReader(suffixes=(".png",), description="PNG picture", keywords=("cell_size", "scale", "legend", "tolerance"),
+                   read=parse_png_map)
+"""The PNG reader, registered by :mod:`lawnsim.maps`."""
 
 
 def _legend(legend: dict | None, source: str) -> dict[str, list[tuple[int, int, int]]]:
@@ -250,7 +256,7 @@ def _classify(rgba: np.ndarray, colours: dict, tolerance: int, source: str) -> n
 
 def _start(mask: np.ndarray, metres_per_pixel: float, colours: dict, source: str) -> tuple[float, float]:
     """The centroid [m] of the one 8-connected blob of start pixels (``mask`` rows from the top)."""
-    labels, cells = _label_regions(mask, diagonal=True)
+    labels, cells = label_regions(mask, diagonal=True)
     colour = _shown(colours["start"])
     if len(cells) == 0:
         raise MapError(f"{source}: no start: paint the charging station as one blob of {colour} pixels")

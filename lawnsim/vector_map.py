@@ -72,9 +72,11 @@ from pathlib import Path
 import numpy as np
 import shapely
 
-from .maps import GroundMap, MapError, _cell_size, _decode, check_cells, read_map_bytes
+from .ground import GroundMap, MapError, check_cell_size, check_cells
+from .map_files import decode_text, read_map_bytes
+from .map_readers import MapReader
 
-__all__ = ["DEFAULT_CELL_SIZE", "Feature", "Garden", "parse_garden", "read_garden"]
+__all__ = ["DEFAULT_CELL_SIZE", "READER", "Feature", "Garden", "parse_garden", "read_garden", "read_toml_map"]
 
 DEFAULT_CELL_SIZE = 0.1
 """Cell size [m] of a garden whose file gives none: resolves a 0.8 m passage into 8 cells."""
@@ -198,10 +200,10 @@ class Garden:
         Raises
         ------
         MapError
-            If the grid would be too large (:data:`lawnsim.maps.MAX_CELLS`), no cell
+            If the grid would be too large (:data:`lawnsim.ground.MAX_CELLS`), no cell
             is lawn, or the start's cell is not lawn at this cell size.
         """
-        cell = _cell_size(self.cell_size if cell_size is None else cell_size, self.source)
+        cell = check_cell_size(self.cell_size if cell_size is None else cell_size, self.source)
         lawn, obstacles = self.lawn_geometry, self.obstacle_geometry
         _, _, xmax, ymax = lawn.bounds
         cols = max(1, math.ceil(xmax / cell - _EDGE_EPS / cell))
@@ -253,10 +255,26 @@ def read_garden(path) -> Garden:
     ------
     MapError
         As :func:`parse_garden`, or if the file cannot be read
-        (:func:`lawnsim.maps.read_map_bytes`).
+        (:func:`lawnsim.map_files.read_map_bytes`).
     """
     path = Path(path)
-    return parse_garden(_decode(read_map_bytes(path), str(path)), source=str(path), name=path.stem)
+    return parse_garden(decode_text(read_map_bytes(path), str(path)), source=str(path), name=path.stem)
+
+
+def read_toml_map(data: bytes, *, source: str = "<toml>", name: str = "garden",
+                  cell_size: float | None = None) -> GroundMap:
+    """A ground map from the bytes of a TOML garden file, rasterised at ``cell_size`` [m].
+
+    ``cell_size`` is the garden's own ``cell_size`` (or :data:`DEFAULT_CELL_SIZE`)
+    by default; ``name`` is the map's name unless the file gives one. Raises
+    :class:`lawnsim.MapError` as :func:`parse_garden` and :meth:`Garden.rasterise`.
+    """
+    return parse_garden(decode_text(data, source), source=source, name=name).rasterise(cell_size)
+
+
+READER = MapReader(suffixes=(".toml",), description="TOML garden outlines", keywords=("cell_size",),
+                   read=read_toml_map)
+"""The TOML garden reader, registered by :mod:`lawnsim.maps`."""
 
 
 def parse_garden(text: str, *, source: str = "<text>", name: str = "garden") -> Garden:
