@@ -76,9 +76,11 @@ import json  # noqa: E402
 import math  # noqa: E402
 import re  # noqa: E402
 import warnings  # noqa: E402
-from decimal import Decimal, InvalidOperation, localcontext  # noqa: E402
 from pathlib import Path  # noqa: E402
 from typing import NamedTuple  # noqa: E402
+
+from .units import WITH_UNIT, DurationError, parse_duration  # noqa: E402
+from .units import shown as _shown  # noqa: E402
 
 
 class UsageError(Exception):
@@ -94,14 +96,7 @@ class _Parser(argparse.ArgumentParser):
 
 # -- numbers, durations, paths -------------------------------------------------------------
 
-_UNITS = {"s": Decimal(1), "min": Decimal(60), "m": Decimal(60), "h": Decimal(3600)}
 _UNIT_NAMES = {"s": "seconds", "min": "minutes", "h": "hours", "m": "metres", "m/s": "metres a second"}
-_WITH_UNIT = re.compile(r"^\s*[-+]?(\d[\d_]*\.?\d*|\.\d+)(e[-+]?\d+)?\s*([a-z/%]+)\s*$", re.IGNORECASE)
-
-
-def _shown(text: str, limit: int = 40) -> str:
-    """``repr(text)``, cut short when long (a value pasted by mistake)."""
-    return repr(text) if len(text) <= limit else f"{text[:limit]!r}... ({len(text)} characters)"
 
 
 def _number(text: str, unit: str = "") -> float:
@@ -110,7 +105,7 @@ def _number(text: str, unit: str = "") -> float:
         value = float(text)
     except ValueError:
         hint = ""
-        if unit and _WITH_UNIT.match(text):
+        if unit and WITH_UNIT.match(text):
             hint = f" (give the number alone: the unit is {_UNIT_NAMES.get(unit, unit)})"
         raise argparse.ArgumentTypeError(f"not a number: {_shown(text)}{hint}") from None
     if not math.isfinite(value):
@@ -148,56 +143,38 @@ def _positive_or_zero(unit: str):
     return parse
 
 
-def _seconds(number: str, factor: Decimal) -> float:
-    """``float(number) * factor`` without binary rounding on the way (``1.1 * 3600`` is 3960)."""
-    with localcontext() as context:
-        context.prec = 60
+def _duration_in(unit: str | None = None):
+    """The type of a duration option: :func:`lawnsim.units.parse_duration` (``unit``: a bare number of it)."""
+    def parse(text: str) -> float:
         try:
-            return float(Decimal(number.strip()) * factor)
-        except (InvalidOperation, ArithmeticError):  # an exponent beyond Decimal's range
-            return float(number) * float(factor)
+            return parse_duration(text, unit)
+        except DurationError as err:
+            raise argparse.ArgumentTypeError(str(err)) from None
+
+    parse.__name__ = "time"
+    return parse
 
 
 def _time_in(unit: str):
-    """The type of ``--hours``, ``--minutes``, ``--seconds``: a number >= 0 of ``unit``."""
-    factor = _UNITS[unit]
+    """The type of ``--hours``, ``--minutes``, ``--seconds``: a number >= 0 of ``unit``, and the text typed."""
+    seconds = _duration_in(unit)
 
     def parse(text: str) -> Time:
-        value = _number(text, unit)
-        if value < 0:
-            raise argparse.ArgumentTypeError(f"must be >= 0, got {text.strip()}")
-        seconds = _seconds(text, factor)
-        if not math.isfinite(seconds):
-            raise argparse.ArgumentTypeError(f"{text.strip()} {_UNIT_NAMES[unit]} is more than "
-                                             f"{sys.float_info.max:.3g} s, the longest time")
-        return Time(text.strip(), seconds)
+        return Time(text.strip(), seconds(text))
 
     parse.__name__ = "time"
     return parse
 
 
 def _times(text: str) -> list[Time]:
-    """Parse ``"30m,1h,5400"`` (units s, m or min, h; seconds by default)."""
+    """Parse ``"30m,1h,5400"`` (:func:`lawnsim.units.parse_duration` for each; seconds by default)."""
+    seconds = _duration_in()
     times = []
     for item in text.split(","):
         item = item.strip()
         if not item:
             raise argparse.ArgumentTypeError(f"an empty time in {_shown(text)}")
-        unit = next((u for u in ("min", "s", "m", "h") if item.lower().endswith(u)), "")
-        number = item[: len(item) - len(unit)] if unit else item
-        try:
-            value = float(number)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"not a time: {_shown(item)} (a number with unit s, m, min or h, "
-                                             "e.g. 30m,1h,5400)") from None
-        if not math.isfinite(value):
-            raise argparse.ArgumentTypeError(f"must be finite, got {_shown(item)}")
-        if value < 0:
-            raise argparse.ArgumentTypeError(f"must be >= 0, got {_shown(item)}")
-        seconds = _seconds(number, _UNITS[unit or "s"])
-        if not math.isfinite(seconds):
-            raise argparse.ArgumentTypeError(f"{item} is more than {sys.float_info.max:.3g} s, the longest time")
-        times.append(Time(item, seconds))
+        times.append(Time(item, seconds(item)))
     return times
 
 
@@ -486,7 +463,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sim.add_argument(
         "--checkpoints", type=_times, metavar="T,T,...",
-        help="also report coverage at these times, e.g. 30m,1h,90m (units s, m, h; default s)",
+        help="also report coverage at these times, e.g. 30m,1h,90m (units s, m or min, h, d, w; default s)",
     )
     sim.add_argument("--plot", metavar="DIR", type=_path,
                      help="write map.png, trace.png, coverage.png of the last run")
@@ -534,17 +511,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 # -- grow ----------------------------------------------------------------------------------
-
-_SPANS = {"s": 1.0, "m": 60.0, "min": 60.0, "h": 3600.0, "d": 86400.0, "w": 604800.0}
-
-
-def _span(text: str) -> float:
-    """``"90m"``, ``"1h"``, ``"7d"``, ``"2w"`` or seconds -> seconds (>= 0)."""
-    item = text.strip().lower()
-    unit = next((u for u in ("min", "s", "m", "h", "d", "w") if item.endswith(u)), "")
-    value = _positive_or_zero("s")(item[: len(item) - len(unit)] if unit else item)
-    return value * _SPANS.get(unit, 1.0)
-
 
 def _clock_time(text: str) -> float:
     """``"09:30"`` or ``"9.5"`` -> hours after midnight, in [0, 24)."""
@@ -597,9 +563,9 @@ def _add_grow_command(commands) -> None:
                       help="cap on the height, an assumption (default %(default)g mm)")
     grow.add_argument("--start-height", type=_positive("mm"), metavar="MM", help="the lawn's height at the start "
                       "(default: the cutting height)")
-    grow.add_argument("--burn-in", type=_span, default=7 * 86400.0, metavar="SPAN",
+    grow.add_argument("--burn-in", type=_duration_in(), default=7 * 86400.0, metavar="SPAN",
                       help="left out of the steady state, e.g. 7d (default 7d)")
-    grow.add_argument("--sample-every", type=_span, default=3600.0, metavar="SPAN",
+    grow.add_argument("--sample-every", type=_duration_in(), default=3600.0, metavar="SPAN",
                       help="interval of the height samples, e.g. 1h or 15m (default 1h)")
     grow.add_argument("--runs", type=_whole(1), default=1, help="independent runs (default %(default)s)")
     grow.add_argument("--seed", type=_whole(0), default=None, help="master seed (default: fresh, printed)")

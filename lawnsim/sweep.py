@@ -77,6 +77,7 @@ from .files import atomic_write, read_table
 from .maps import GroundMap, read_map
 from .seeds import SEED_LIMIT, run_seeds
 from .strategies import STRATEGIES
+from .units import DurationError, parse_duration
 
 __all__ = [
     "SweepError",
@@ -544,7 +545,6 @@ def _digest(canonical: dict) -> str:
 
 TOML_KEYS = ("runs", "seed", "duration", "checkpoints", "levels", "seed_strides", "maps", "options", "grid")
 _TOML_OPTION_NAMES = {"duration": "duration_s", "checkpoints": "checkpoints_s"}  # TOML name -> API name
-_UNITS = {"s": 1.0, "min": 60.0, "m": 60.0, "h": 3600.0, "d": 86400.0}
 
 
 def load_spec(path: str | os.PathLike) -> SweepSpec:
@@ -673,14 +673,16 @@ def _toml_value(name: str, value, keys):
 
 
 def _toml_time(value, keys) -> float:
+    """A TOML time in seconds: a number as it is, a string by :func:`lawnsim.units.parse_duration` (exact)."""
     if isinstance(value, bool):
         raise _At(keys, f"expected a time (7200, \"2h\", \"30m\"), got {value!r}")
     if isinstance(value, numbers.Real):
         return float(value)
     if isinstance(value, str):
-        match = re.fullmatch(r"\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(s|min|m|h|d)?\s*", value)
-        if match:
-            return float(match.group(1)) * _UNITS[match.group(2) or "s"]
+        try:
+            return parse_duration(value)
+        except DurationError as err:
+            raise _At(keys, str(err)) from None
     raise _At(keys, f"expected a time (7200, \"2h\", \"30m\", \"90s\"), got {value!r}")
 
 

@@ -79,7 +79,7 @@ CLI_CASES = [
     (["simulate", "{simple}", "--hours", "-1e3"], "argument --hours: must be >= 0, got -1e3"),
     (["simulate", "{simple}", "--hour", "-inf"], "argument --hours: must be finite, got -inf"),
     (["simulate", "{simple}", "--seed", "-1e3"], "argument --seed: not a whole number: '-1e3'"),
-    (["simulate", "{simple}", "--checkpoints", "-1m"], "argument --checkpoints: must be >= 0, got '-1m'"),
+    (["simulate", "{simple}", "--checkpoints", "-1m"], "argument --checkpoints: must be >= 0, got -1m"),
     (["simulate", "{simple}", "--plot", "-out"], "expected one argument (write a value that starts with '-' as "
                                                  "--option=VALUE)"),
     # messages in the user's terms: the option typed, its unit, enough digits
@@ -93,7 +93,8 @@ CLI_CASES = [
     (["simulate", "{simple}", "--v", "0.3m/s"], "the unit is metres a second"),
     (["simulate", "{simple}", "--hours", ""], "argument --hours: not a number: ''"),
     (["simulate", "{simple}", "--checkpoints", "1h,"], "argument --checkpoints: an empty time in '1h,'"),
-    (["simulate", "{simple}", "--checkpoints", "1d"], "argument --checkpoints: not a time: '1d'"),
+    (["simulate", "{simple}", "--checkpoints", "1y"], "argument --checkpoints: not a time: '1y' (a number of seconds, "
+                                                      "or one with a unit s, m or min, h, d, w"),
     (["simulate", "{simple}", "--battery", "70,-5"], "argument --battery: CHARGE_MIN must be >= 0 min, got -5"),
     (["simulate", "{simple}", "--battery", "5,abc"], "argument --battery: CHARGE_MIN: not a number: 'abc'"),
     (["simulate", "{simple}", "--battery", "70"], "argument --battery: expected RUN_MIN,CHARGE_MIN in minutes"),

@@ -386,7 +386,7 @@ BASE = 'runs = 2\nseed = 1\nduration = 60\n[maps]\ns = "{maps}/simple.csv"\n'
         (BASE + "[grid]\nn = []\n", r"spec\.toml:7: grid\.n: an axis needs at least one value"),
         ("seed_strides = { n = 1 }\n" + BASE, r"spec\.toml:1: seed_strides\.n: no such axis"),
         (BASE.replace("runs = 2", "runs = 0"), r"spec\.toml:1: runs: must be >= 1, got 0"),
-        (BASE.replace("duration = 60", 'duration = "1 fortnight"'), r"spec\.toml:3: duration: expected a time"),
+        (BASE.replace("duration = 60", 'duration = "1 fortnight"'), r"spec\.toml:3: duration: not a time: '1 fortnight'"),
         (BASE.replace("duration = 60", "checkpoints = [30]"), r"point 0 \(map=s\): no duration"),
         ("checkpoints = [30, 90]\n" + BASE, r"point 0 \(map=s\): checkpoint 90 s is after the end, 60 s"),
         (BASE.replace("seed = 1", "seed = -1"), r"spec\.toml:2: seed: must be in \[0, 4294967295\]"),
