@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .options import MAX_RATE, MAX_SLIP_LENGTH_M, OPTIONS, Range
+from .options import OPTIONS, Slip  # Slip: the slip option's value, declared with it
 
 __all__ = ["BOUNCE_RULES", "DEFAULT_TURN_RANGE", "Driving", "Slip", "chord_length_m", "driving_settings"]
 
@@ -48,40 +48,6 @@ BOUNCE_RULES = ("uniform", "reflect", "turn")
 DEFAULT_TURN_RANGE = (90.0, 270.0)  # [deg] an assumption: Husqvarna's (older generation's) exit sector, docs/sources.md §1.4
 CHORD_TOLERANCE_M = 0.001  # [m] how far a chord of an exact curved path may stray from its arc
 CHORD_MAX_M = 1.0  # [m] the longest chord of an exact path whose heading drifts
-
-
-@dataclass(frozen=True)
-class Slip:
-    """Slip episodes: ``rate_per_m`` [1/m] (episodes a metre driven outside one), ``length_m`` [m] (the
-    ground an episode covers) and ``factor`` (the fraction of the speed made good during one, in (0, 1])."""
-
-    rate_per_m: float
-    length_m: float
-    factor: float
-
-    def __post_init__(self):
-        for name, part, bounds in (("rate_per_m", "rate", Range(0.0, MAX_RATE, low_open=True)),
-                                   ("length_m", "length", Range(0.0, MAX_SLIP_LENGTH_M, low_open=True)),
-                                   ("factor", "factor", Range(0.0, 1.0, low_open=True))):
-            try:
-                object.__setattr__(self, name, bounds.check(getattr(self, name)))
-            except (TypeError, ValueError) as err:
-                raise type(err)(f"slip {part} {err}") from None
-
-    @classmethod
-    def parse(cls, text: str) -> "Slip":
-        """``"RATE_PER_M,LENGTH_M,FACTOR"``, e.g. ``"0.01,2,0.5"``."""
-        parts = [p.strip() for p in str(text).split(",")]
-        if len(parts) != 3:
-            raise ValueError(f"slip must be RATE_PER_M,LENGTH_M,FACTOR (e.g. 0.01,2,0.5), got {text!r}")
-        try:
-            values = [float(p) for p in parts]
-        except ValueError:
-            raise ValueError(f"slip must be three numbers RATE_PER_M,LENGTH_M,FACTOR, got {text!r}") from None
-        return cls(*values)
-
-    def label(self) -> str:
-        return f"{self.rate_per_m:g},{self.length_m:g},{self.factor:g}"
 
 
 @dataclass(frozen=True)

@@ -37,7 +37,7 @@ from typing import Any, Callable
 
 __all__ = [
     "DRIVING_OPTIONS", "MOWER_OPTIONS", "OPTIONS", "OPTION_COLUMNS", "Option", "OptionError", "OptionTypeError",
-    "add_cli_options", "markdown_table", "option_columns", "takes_driving_options",
+    "Slip", "add_cli_options", "markdown_table", "option_columns", "takes_driving_options",
 ]
 
 MAX_WIDTH_M = 100.0  # [m] a cutting width or body radius beyond any mower; keeps pixel radii in int range
@@ -232,10 +232,42 @@ def _turn_range(value) -> tuple[float, float]:
     return lo, hi
 
 
+@dataclass(frozen=True)
+class Slip:
+    """Slip episodes: ``rate_per_m`` [1/m] (episodes a metre driven outside one), ``length_m`` [m] (the
+    ground an episode covers) and ``factor`` (the fraction of the speed made good during one, in (0, 1])."""
+
+    rate_per_m: float
+    length_m: float
+    factor: float
+
+    def __post_init__(self):
+        for name, part, bounds in (("rate_per_m", "rate", Range(0.0, MAX_RATE, low_open=True)),
+                                   ("length_m", "length", Range(0.0, MAX_SLIP_LENGTH_M, low_open=True)),
+                                   ("factor", "factor", Range(0.0, 1.0, low_open=True))):
+            try:
+                object.__setattr__(self, name, bounds.check(getattr(self, name)))
+            except (TypeError, ValueError) as err:
+                raise type(err)(f"slip {part} {err}") from None
+
+    @classmethod
+    def parse(cls, text: str) -> "Slip":
+        """``"RATE_PER_M,LENGTH_M,FACTOR"``, e.g. ``"0.01,2,0.5"``."""
+        parts = [p.strip() for p in str(text).split(",")]
+        if len(parts) != 3:
+            raise ValueError(f"slip must be RATE_PER_M,LENGTH_M,FACTOR (e.g. 0.01,2,0.5), got {text!r}")
+        try:
+            values = [float(p) for p in parts]
+        except ValueError:
+            raise ValueError(f"slip must be three numbers RATE_PER_M,LENGTH_M,FACTOR, got {text!r}") from None
+        return cls(*values)
+
+    def label(self) -> str:
+        return f"{self.rate_per_m:g},{self.length_m:g},{self.factor:g}"
+
+
 def _slip(value):
     """RATE,LENGTH,FACTOR: episodes a metre in (0, 100], their length [m] in (0, 1,000,000], the speed kept in (0, 1]"""
-    from .driving import Slip
-
     if isinstance(value, Slip):
         return value
     if isinstance(value, (bytes, dict)) or not isinstance(value, str) and (not hasattr(value, "__len__")

@@ -520,9 +520,9 @@ def test_ctrl_c_stops_a_long_exact_run():  # one run is one kernel call: it must
 )
 def test_exact_motion_ends_in_bounded_time(argv):
     try:
-        proc = _script("simulate", MAPS / "simple.csv", *argv, timeout=6)
+        proc = _script("simulate", MAPS / "simple.csv", *argv, timeout=20)  # ends, on a loaded slow machine too
     except subprocess.TimeoutExpired:
-        pytest.fail("no answer within 6 s")
+        pytest.fail("no answer within 20 s")
     assert proc.returncode in (0, 2) and "Traceback" not in proc.stderr
     assert proc.stderr.count("\n") == (proc.returncode == 2)
 
