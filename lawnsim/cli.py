@@ -259,7 +259,8 @@ def _add_run_options(cmd, *, default_hours: float, default_runs: int, default_mo
                           "in a cell of the map)")
     cmd.add_argument("--v", type=_positive("m/s"), default=MOWER_SPEED, help="speed [m/s] (default %(default)s)")
     cmd.add_argument("--seed", type=_whole(0, SEED_LIMIT - 1, " (seeds are 32-bit)"), default=None,
-                     help="master seed (default: fresh, printed)")
+                     help="master seed of the runs, as lawnsim.run_many's seed (default: fresh, printed); each run "
+                     "has its own seed, derived from it, which the output names for lawnsim.simulate(..., seed=)")
     cmd.add_argument("--runs", type=_whole(1, MAX_RUNS, " runs per call"), default=default_runs,
                      help=f"independent runs, at most {MAX_RUNS:,} (default %(default)s)")
     add_cli_options(cmd, ("cutting_model", "cutting_width", "body_radius", "edge_every"),
@@ -395,6 +396,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     comp.set_defaults(handler=_compare)
 
+    warm = commands.add_parser(
+        "warmup", help="compile every kernel the commands use, once (numba caches them; later runs start at once)",
+        description="Compile, once, every kernel the lawnsim commands can reach, one line per feature with the "
+        "CPU seconds it took; numba keeps them in its cache, so later commands start at once.")
+    warm.set_defaults(handler=_warmup)
     strategies = commands.add_parser("strategies", help="list the movement strategies")
     strategies.set_defaults(handler=_strategies)
 
@@ -914,6 +920,13 @@ def _compare(args) -> str:
     return header + "\n" + shown.to_string(index=False, float_format=lambda x: f"{x:.3f}")
 
 
+def _warmup(args) -> str:
+    from .warmup import warmup
+
+    seconds = warmup(sys.stderr)
+    return f"compiled or loaded every kernel in {seconds:.1f} s of CPU; later commands start at once"
+
+
 def _strategies(args) -> str:
     from .strategies import STRATEGIES
 
@@ -1240,6 +1253,15 @@ def _clock(seconds: float) -> str:
     return f"{int(hours)}:{int(minutes):02d}:{secs:04.1f}" if secs % 1 else f"{int(hours)}:{int(minutes):02d}:{int(secs):02d}"
 
 
+def _seed_line(s: dict) -> str:
+    """How to repeat the runs from Python: ``--seed`` is the master seed, as ``run_many``'s (README, "Seeds")."""
+    if s["runs"] == 1:
+        return (f"repeat    lawnsim.simulate(..., seed={s['seeds'][0]}): this run's own seed "
+                f"(--seed {s['seed']} is the master seed, as in lawnsim.run_many)")
+    return (f"repeat    lawnsim.run_many(..., runs={s['runs']}, seed={s['seed']}); run i alone: "
+            f"lawnsim.simulate(..., seed=lawnsim.run_seeds({s['seed']}, {s['runs']})[1][i])")
+
+
 def _text_report(s: dict) -> str:
     lines = [
         f"map       {s['map']}: {s['width_m']} x {s['height_m']} m, {s['lawn_area_m2']} m² of lawn",
@@ -1254,6 +1276,7 @@ def _text_report(s: dict) -> str:
         + (f", edge pass every {s['edge_every']} session(s)" if s["edge_every"] else "")
         + ("" if not s.get("driving_label") else f", {s['driving_label']}"),
         f"time      {s['duration_s']:g} s ({s['duration_s'] / 3600:.3g} h), {s['runs']} run(s), seed {s['seed']}",
+        _seed_line(s),
     ]
     if len(s["checkpoints"]) > 1:
         for c in s["checkpoints"]:
