@@ -21,6 +21,7 @@ exact float form; as a git ``textconv`` it makes Parquet files diffable::
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import shutil
 import signal
@@ -226,15 +227,42 @@ def read_table(path: str | os.PathLike, columns=None):
     return pd.read_csv(path, usecols=columns)
 
 
-def _print_table(path: str) -> None:
-    """Print a table as CSV, floats in their shortest exact form (``repr``)."""
+def main(argv: list[str] | None = None) -> int:
+    """``python -m lawnsim.files TABLE ...``: print each table as CSV, floats in their shortest exact form.
+
+    No argument prints a usage line; a table that cannot be read prints one line
+    ``lawnsim.files: error: ...`` on stderr (exit status 2); a reader that stops
+    early (``| head``) ends it quietly.
+    """
     import sys
 
-    read_table(path).to_csv(sys.stdout, index=False, lineterminator="\n")
+    from .cli import EXIT_USAGE, _stdout_gone
+
+    arguments = sys.argv[1:] if argv is None else list(argv)
+    if not arguments or arguments[0] in ("-h", "--help"):
+        print("usage: python -m lawnsim.files TABLE [TABLE ...]   (print .csv or .parquet tables as CSV)",
+              file=sys.stdout if arguments else sys.stderr)
+        return 0 if arguments else EXIT_USAGE
+    for argument in arguments:
+        try:
+            frame = read_table(argument)
+        except (OSError, ValueError) as err:  # missing, a folder, not a table, unreadable (pyarrow and pandas too)
+            if isinstance(err, FileNotFoundError):  # pyarrow's has no strerror, and the path as its text
+                reason = os.strerror(errno.ENOENT)
+            else:
+                reason = err.strerror if isinstance(err, OSError) and err.strerror else " ".join(str(err).split())
+            shown = reason if reason.startswith(f"{argument}:") else f"{argument}: {reason or type(err).__name__}"
+            print(f"lawnsim.files: error: {shown}", file=sys.stderr)
+            return EXIT_USAGE
+        try:
+            frame.to_csv(sys.stdout, index=False, lineterminator="\n")
+            sys.stdout.flush()
+        except BrokenPipeError:
+            return _stdout_gone()
+    return 0
 
 
 if __name__ == "__main__":  # pragma: no cover - exercised through a subprocess in the tests
     import sys
 
-    for argument in sys.argv[1:]:
-        _print_table(argument)
+    sys.exit(main())

@@ -97,6 +97,61 @@ def test_python_m_lawnsim_files_prints_a_table_as_csv(tmp_path):
     assert out.stdout.splitlines()[1] == "a,0,0,0.9999999999999999,5e-324,0.1"
 
 
+def _python_m_lawnsim_files(*arguments, **kwargs):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-m", "lawnsim.files", *map(str, arguments)], capture_output=True,
+                          text=True, timeout=120, **kwargs)
+
+
+def _one_line_error(out, *words):
+    """Exit status 2, nothing on stdout, one line on stderr that names ``words``, and no traceback."""
+    assert out.returncode == 2, out
+    assert out.stdout == ""
+    lines = out.stderr.splitlines()
+    assert len(lines) == 1 and "Traceback" not in out.stderr, out.stderr
+    assert lines[0].startswith("lawnsim.files: error: ")
+    assert all(word in lines[0] for word in words), lines[0]
+
+
+@pytest.mark.parametrize("name", ["missing.parquet", "missing.csv"])
+def test_python_m_lawnsim_files_names_a_missing_table_in_one_line(tmp_path, name):
+    _one_line_error(_python_m_lawnsim_files(tmp_path / name), name, "No such file")
+
+
+def test_python_m_lawnsim_files_refuses_what_is_not_a_table_in_one_line(tmp_path):
+    (tmp_path / "t.parquet").write_bytes(b"not parquet at all")
+    _one_line_error(_python_m_lawnsim_files(tmp_path / "t.parquet"), "t.parquet", "Parquet")
+    (tmp_path / "t.json").write_text("{}")
+    _one_line_error(_python_m_lawnsim_files(tmp_path / "t.json"), "t.json", ".csv or .parquet")
+
+
+def test_python_m_lawnsim_files_without_a_table_prints_its_usage():
+    out = _python_m_lawnsim_files()
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr.splitlines() == [out.stderr.strip()] and out.stderr.startswith("usage: python -m lawnsim.files TABLE")
+
+
+def test_python_m_lawnsim_files_into_a_closed_pipe_ends_quietly(tmp_path):
+    """``python -m lawnsim.files TABLE | head -1``: the reader leaves; no BrokenPipeError traceback."""
+    import subprocess
+    import sys
+
+    import pandas as pd
+
+    from lawnsim.files import write_table
+
+    path = write_table(pd.DataFrame({"run": range(200_000), "coverage": 0.5}), tmp_path / "t.parquet")
+    process = subprocess.Popen([sys.executable, "-m", "lawnsim.files", str(path)], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE)
+    assert process.stdout.readline() == b"run,coverage\n"
+    process.stdout.close()  # as head does after its lines: the next writes get EPIPE
+    _, err = process.communicate(timeout=120)
+    assert err == b"", err.decode()
+    assert process.returncode == 1  # lawnsim's status for a closed stdout (lawnsim.cli.EXIT_BROKEN_PIPE)
+
+
 def _tree(folder):
     return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
 
