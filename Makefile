@@ -5,18 +5,25 @@ BEFORE ?= 5fe447e
 VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# lawnsim and its base dependencies only: what `make run` needs (numba, pandas, matplotlib, ...)
+BASE_STAMP := $(VENV)/.installed-base
 
 .PHONY: run test test-fast lab benchmark notebooks report clean
 
-# Create the virtual environment and install lawnsim with its dev extra (again when pyproject.toml changes).
-$(STAMP): pyproject.toml
+# Create the virtual environment and install lawnsim without extras (again when pyproject.toml changes).
+$(BASE_STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e .
+	touch $@
+
+# The same with the dev extra (pytest, dask, JupyterLab, nbval: the tests, the notebooks, the benchmarks).
+$(STAMP): $(BASE_STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $@
 
 ## run: simulate maps/small_house.csv for 2 h (seed model), print coverage, write figures to out/
-run: $(STAMP)
+run: $(BASE_STAMP)
 	$(BIN)/lawnsim simulate maps/small_house.csv --hours 2 --seed 1 --plot out
 
 ## test: the whole test suite (what CI runs), notebooks included
@@ -38,7 +45,7 @@ notebooks: $(STAMP)
 	$(BIN)/python scripts/run_notebooks.py
 
 ## report: rebuild report/report.md and report/figures/ from the tables in data/
-report: $(STAMP)
+report: $(BASE_STAMP)
 	$(BIN)/lawnsim report
 
 ## lab: open the project in JupyterLab
