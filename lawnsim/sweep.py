@@ -74,7 +74,7 @@ import numpy as np
 from .battery import Battery
 from .experiments import DEFAULT_LEVELS, level_column, run_many
 from .files import atomic_write, read_table
-from .maps import GroundMap, read_map
+from .maps import GroundMap, MapError, read_map
 from .seeds import SEED_LIMIT, run_seeds
 from .strategies import STRATEGIES
 
@@ -588,7 +588,11 @@ def load_spec(path: str | os.PathLike) -> SweepSpec:
                 file = entry
             if not isinstance(file, str):
                 raise _At(("maps", name), f"expected a path, got {file!r}")
-            maps[name] = read_map(path.parent / file)
+            try:
+                maps[name] = read_map(path.parent / file)
+            except MapError as err:  # say where a relative path starts: the spec's folder, not the working one
+                relative = "" if Path(file).is_absolute() else f" (relative to the spec's folder {path.parent.resolve()})"
+                raise MapError(f"{where('maps', name)}: {err}{relative}") from None
         fixed = _toml_options(_table(doc.get("options", {}), ("options",)), ("options",))
         for key, value in fixed.items():
             _option(key, value, f"options.{key}")
