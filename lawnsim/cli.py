@@ -1132,8 +1132,11 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _main(argv: list[str]) -> int:
+    from .first_use import ANNOUNCE
     from .maps import MapError
     from .inputs import TrappedError
+
+    ANNOUNCE["on"] = _run_as_command() and not os.environ.get("LAWNSIM_NO_FIRST_USE_NOTICE")
 
     command = None
     try:

@@ -26,6 +26,7 @@ from .coverage import lawn_pixel_count, pixels_per_cell
 from .defaults import DEFAULT_N, MAX_MOVES, MAX_PIXELS, MAX_REDRAWS_LIMIT, MAX_STEPS, MAX_TRAVEL_CELLS
 from .driving import chord_length_m
 from .edges import edge_route
+from .first_use import announce_compiling
 from .maps import GroundMap
 from .mower import Mower
 from .seeds import short_repr
@@ -384,6 +385,7 @@ def call_kernel(kernel, *args, stop: np.ndarray, poll=None, short: bool = False)
     """
     import numba
 
+    announce_compiling(kernel, args)
     if short:
         try:
             return kernel(*args)

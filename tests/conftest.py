@@ -5,6 +5,9 @@ import pytest
 from hypothesis import settings
 
 os.environ.setdefault("MPLBACKEND", "Agg")  # tests draw figures without a screen
+# the lawnsim command's "compiling numba kernels for their first use" line (lawnsim.first_use) depends on
+# what the cache holds, not on the command: off in the tests that read stderr (tests/test_first_use.py turns it on)
+os.environ["LAWNSIM_NO_FIRST_USE_NOTICE"] = "1"
 
 # Under CI, Hypothesis draws the same examples every run (a red CI is then reproducible);
 # locally it keeps exploring new ones. Examples it has found stay pinned with @example.
