@@ -272,6 +272,13 @@ def _add_run_options(cmd, *, default_hours: float, default_runs: int, default_mo
     _add_driving_options(cmd)
     _add_mower_option(cmd)
     cmd.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    _add_quiet_option(cmd)
+
+
+def _add_quiet_option(cmd) -> None:
+    cmd.add_argument("--quiet", action="store_true",
+                     help="no progress (by default: a bar on a terminal, else a line on stderr every 10 s, for jobs "
+                     "longer than a few seconds)")
 
 
 def _add_driving_options(cmd) -> None:
@@ -510,6 +517,7 @@ def _add_grow_command(commands) -> None:
                       "24/2^9 = 0.047 h)")
     grow.add_argument("--table", type=Path, metavar="FILE.csv", help="write the samples (or the search) as CSV")
     grow.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+    _add_quiet_option(grow)
     grow.set_defaults(handler=_grow)
 
 
@@ -562,7 +570,7 @@ def _grow(args) -> str:
     mower = dict(n=args.n, v=args.v, strategy=args.strategy, cutting_width=args.cutting_width,
                  battery=None if args.no_battery else args.battery, body_radius=args.body_radius,
                  edge_every=args.edge_every, **_driving_options(args))
-    progress = not args.json and sys.stderr.isatty()
+    progress = not args.quiet
     if args.find_hours is not None:
         table = hours_for_share(ground, args.find_hours, weeks=duration_s / 604800.0,
                                 burn_in_days=args.burn_in / 86400.0, runs=args.runs, seed=args.seed, grass=grass,
@@ -819,7 +827,7 @@ def _simulate(args) -> str:
     model = dict(_mower_options(args), strategy=args.strategy)
     table = run_many(
         ground, duration_s, runs=args.runs, seed=args.seed, checkpoints_s=checkpoints,
-        progress=not args.json and sys.stderr.isatty(), **model,
+        progress=not args.quiet, **model,
     )
     by_time = table.groupby("time_s")["coverage"]
     final = table[table["time_s"] == duration_s]
@@ -890,7 +898,7 @@ def _compare(args) -> str:
               file=sys.stderr)
     tables = [
         compare_strategies(ground, duration_s, strategies=strategies, runs=args.runs, seed=args.seed,
-                           progress=not args.json and sys.stderr.isatty(), **options)
+                           progress=not args.quiet, **options)
         for _, ground in grounds
     ]
     import numpy as np
@@ -1044,6 +1052,7 @@ def _add_sweep_command(commands) -> None:
         help=f"dask scheduler, e.g. tcp://host:8786 (default ${SCHEDULER_ENV}; unset: run in this process)",
     )
     sweep.add_argument("--resume", metavar="DIR", type=Path, help="continue the sweep in this folder")
+    _add_quiet_option(sweep)
     sweep.add_argument(
         "--out", metavar="DIR", type=Path,
         help="folder of a new sweep (default SPEC.sweep beside the spec); with --resume, where the tables go",
@@ -1071,7 +1080,7 @@ def _sweep(args) -> str:
         if (folder / "manifest.json").exists():
             raise UsageError(f"{folder} already holds a sweep; continue it with --resume {folder}")
     address = args.scheduler or os.environ.get(SCHEDULER_ENV) or None
-    progress = sys.stderr.isatty()
+    progress = not args.quiet
     with contextlib.ExitStack() as stack:
         client = None
         if address is not None:
@@ -1229,13 +1238,10 @@ def _os_error(err: OSError) -> str:
 
 
 def _stdout_gone() -> int:
-    """stdout was closed (a pipe to ``head``) or cannot take more: point it at /dev/null so that
-    Python's final flush does not complain again."""
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-    except (OSError, ValueError, AttributeError):  # not a real file (under a test's capture)
-        pass
+    """stdout was closed (a pipe to ``head``) or cannot take more (:func:`lawnsim.files.stdout_gone`)."""
+    from .files import stdout_gone
+
+    stdout_gone()
     return EXIT_BROKEN_PIPE
 
 

@@ -41,6 +41,7 @@ from .inputs import (
 )
 from .maps import GroundMap
 from .mower import mower_settings
+from .progress import progress_bar
 from .seeds import run_seeds
 
 __all__ = ["DEFAULT_LEVELS", "compare_strategies", "level_column", "physical_bound_s", "run_many"]
@@ -97,8 +98,9 @@ def run_many(
     levels : sequence of float
         Coverage levels in ``[0, 1]`` whose first-reaching time is reported.
     progress : bool
-        Show a progress bar (tqdm; its notebook form inside Jupyter) when the
-        batch takes more than a couple of seconds.
+        Show the progress when the batch takes more than a couple of seconds: a tqdm
+        bar on a terminal (its notebook form inside Jupyter), a line every 10 s on a
+        stderr that is not a terminal (:mod:`lawnsim.progress`).
     max_redraws : int
         As in :func:`lawnsim.simulate`.
     seeds : sequence of int, optional
@@ -322,13 +324,8 @@ def _threads() -> int:
 
 
 def _progress_bar(total: int, enabled: bool, desc: str):
-    """A tqdm bar (notebook widget inside Jupyter) shown once the batch has run for a while.
-
-    ``TQDM_DISABLE=1`` in the environment turns every bar off.
-    """
-    from tqdm.auto import tqdm  # imported here: inside Jupyter it loads the widget machinery
-
-    return tqdm(total=total, desc=desc, unit="run", delay=PROGRESS_DELAY_S, leave=False, disable=not enabled)
+    """The batch's progress (:func:`lawnsim.progress.progress_bar`), shown once it has run for a while."""
+    return progress_bar(total, enabled, desc, "run", delay=PROGRESS_DELAY_S, leave=False)
 
 
 def physical_bound_s(ground: GroundMap, swath_m: float, v: float = MOWER_SPEED) -> float:

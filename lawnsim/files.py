@@ -227,6 +227,22 @@ def read_table(path: str | os.PathLike, columns=None):
     return pd.read_csv(path, usecols=columns)
 
 
+EXIT_USAGE = 2  # bad input, as the lawnsim command's
+EXIT_BROKEN_PIPE = 1  # stdout closed early (``| head``), as the lawnsim command's
+
+
+def stdout_gone() -> None:
+    """stdout was closed (a pipe to ``head``) or cannot take more: point it at /dev/null so that
+    Python's final flush does not complain again."""
+    import sys
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # not a real file (under a test's capture)
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
     """``python -m lawnsim.files TABLE ...``: print each table as CSV, floats in their shortest exact form.
 
@@ -235,8 +251,6 @@ def main(argv: list[str] | None = None) -> int:
     early (``| head``) ends it quietly.
     """
     import sys
-
-    from .cli import EXIT_USAGE, _stdout_gone
 
     arguments = sys.argv[1:] if argv is None else list(argv)
     if not arguments or arguments[0] in ("-h", "--help"):
@@ -258,7 +272,8 @@ def main(argv: list[str] | None = None) -> int:
             frame.to_csv(sys.stdout, index=False, lineterminator="\n")
             sys.stdout.flush()
         except BrokenPipeError:
-            return _stdout_gone()
+            stdout_gone()
+            return EXIT_BROKEN_PIPE
     return 0
 
 

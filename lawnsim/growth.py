@@ -57,6 +57,7 @@ from .inputs import (
 )
 from .maps import GroundMap
 from .options import DRIVING_OPTIONS, OPTIONS, takes_driving_options
+from .progress import progress_bar
 from .mower import mower_settings
 from .planning import distance_tree
 from .seeds import resolve_seed, run_seeds
@@ -528,7 +529,8 @@ def grow(
     frame_times_s : sequence of float
         Times [s] at which whole height maps are kept (for :func:`lawnsim.growth_plots.animate_heights`).
     progress : bool
-        Show a progress bar (tqdm) when the runs take more than a couple of seconds.
+        Show the progress when the runs take more than a couple of seconds (a tqdm bar on a
+        terminal, a line every 10 s elsewhere: :mod:`lawnsim.progress`).
 
     Returns
     -------
@@ -694,10 +696,8 @@ def _threads() -> int:
 
 def _run_batch(grounds, motion, machine, plan, behaviour, timer, lengths, seeds, growth, spec, out, progress, desc):
     """One call of the parallel kernel, with a progress bar fed by the samples the runs have taken."""
-    from tqdm.auto import tqdm
-
     total = len(seeds) * len(spec.sample_t)
-    with tqdm(total=total, desc=desc, unit="sample", delay=2.0, leave=False, disable=not progress) as bar:
+    with progress_bar(total, progress, desc, "sample", delay=2.0, leave=False) as bar:
         def poll():
             bar.update(int(out.progress.sum()) - bar.n)
 

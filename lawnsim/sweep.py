@@ -76,6 +76,7 @@ from .experiments import DEFAULT_LEVELS, level_column, run_many
 from .files import atomic_write, read_table
 from .maps import GroundMap, MapError, read_map
 from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, option_columns
+from .progress import progress_bar
 from .seeds import SEED_LIMIT, run_seeds
 from .strategies import STRATEGIES
 from .units import DurationError, parse_duration
@@ -1122,7 +1123,7 @@ def run(
         Runs per task (default: about ``task_seconds`` of work). The numbers do
         not depend on it.
     progress : bool
-        A tqdm progress bar.
+        Show the progress: a tqdm bar on a terminal, a line every 10 s elsewhere (:mod:`lawnsim.progress`).
     **options
         ``run_many`` options for every point (dt, n, v, strategy,
         cutting_model, cutting_width, battery, max_redraws, and the body, edge
@@ -1212,10 +1213,8 @@ def execute(
 
 
 def _bar(total: int, initial: int, enabled: bool, file):
-    from tqdm.auto import tqdm
-
-    return tqdm(total=total, initial=initial, unit="run", desc="sweep", disable=not enabled, file=file,
-                smoothing=0.05, dynamic_ncols=True)
+    return progress_bar(total, enabled, "sweep", "run", initial=initial, delay=0.0, file=file, smoothing=0.05,
+                        dynamic_ncols=True)
 
 
 def _task_error(point: Point, lo: int, hi: int, err: BaseException) -> SweepError:
