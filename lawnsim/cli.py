@@ -370,6 +370,24 @@ def _driving_settings(args):
     return args.checked_driving[1]
 
 
+_MAP_HELP = ("ground map file: .csv squares (L lawn, O obstacle, S start), .toml garden outlines or .png picture "
+             "(maps/README.md)")
+_COMPARE_COLUMNS = """columns: runs (runs of the strategy: a planned route, boustrophedon, draws no random number, so one
+run is its exact answer), t90_h and t99_h (mean hours to 90 % and 99 % of the lawn cut), reached (runs
+that reached 99 % within the run's length, of runs), bound_h (the physical bound: lawn area / (cutting
+width x v), in hours, the least time cutting the lawn once can take), efficiency (bound_h / t99_h, 1 at
+best), overlap (distance driven by 99 % x cutting width / lawn area: how many times the lawn was
+driven over; without a battery 1 / efficiency)."""
+
+
+def _add_cell_option(cmd) -> None:
+    cmd.add_argument(
+        "--cell", type=_positive("m"), metavar="M",
+        help="cell size [m]: CSV squares' side (default 1), TOML rasterisation (default the file's or 0.1), "
+        "PNG resampling (default one pixel)",
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``lawnsim`` argument parser (it imports the strategy registry, hence NumPy and numba)."""
     from .strategies import STRATEGIES
@@ -379,7 +397,8 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
 
     sim = commands.add_parser("simulate", help="simulate runs on a map and report the coverage")
-    sim.add_argument("map", metavar="MAP", type=_path, help="ground map CSV file (L lawn, O obstacle, S start)")
+    sim.add_argument("map", metavar="MAP", type=_path, help=_MAP_HELP)
+    _add_cell_option(sim)
     _add_run_options(sim, default_hours=2.0, default_runs=1, default_model="point")
     sim.add_argument(
         "--strategy", choices=list(STRATEGIES), default="random", help="movement strategy (default %(default)s)",
@@ -394,8 +413,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     comp = commands.add_parser(
         "compare", help="time to 90 %% and 99 %% coverage, efficiency and overlap of every strategy",
+        description="Time to 90 % and 99 % coverage, efficiency against the physical bound and overlap of each "
+        "movement strategy on each map.", epilog=_COMPARE_COLUMNS,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    comp.add_argument("maps", metavar="MAP", nargs="+", type=_path, help="ground map CSV files")
+    comp.add_argument("maps", metavar="MAP", nargs="+", type=_path, help=_MAP_HELP.replace("file:", "files:"))
+    _add_cell_option(comp)
     _add_run_options(comp, default_hours=48.0, default_runs=100, default_model="disc")
     comp.add_argument(
         "--strategies", type=_strategy_list, default=None, metavar="NAME,NAME,...",
@@ -408,10 +431,17 @@ def build_parser() -> argparse.ArgumentParser:
         description="Compile, once, every kernel the lawnsim commands can reach, one line per feature with the "
         "CPU seconds it took; numba keeps them in its cache, so later commands start at once.")
     warm.set_defaults(handler=_warmup)
-    strategies = commands.add_parser("strategies", help="list the movement strategies")
+    strategies = commands.add_parser(
+        "strategies", help="list the movement strategies",
+        description="List the movement strategies (lawnsim.strategies), one a line: its name, then what it does "
+        "and whether it runs with exact motion; docs/strategies.md says how to add one.")
     strategies.set_defaults(handler=_strategies)
 
-    report = commands.add_parser("report", help="build report/report.md and its figures from the tables in data/")
+    report = commands.add_parser(
+        "report", help="build report/report.md and its figures from the tables in data/",
+        description="Build the written report (report/report.md and report/figures/) from the result tables that "
+        "the notebooks write in data/, and the maps; nothing in it is written by hand. A missing or malformed "
+        "table is one line naming the file, line and column; nothing is written then.")
     report.add_argument("--data", type=_path, default=Path("data"), help="folder of the result tables (default data)")
     report.add_argument("--maps", type=_path, default=Path("maps"), help="folder of the ground maps (default maps)")
     report.add_argument("--out", type=_path, default=Path("report"), help="output folder (default report)")
@@ -420,12 +450,8 @@ def build_parser() -> argparse.ArgumentParser:
     show = commands.add_parser(
         "map", help="read a map (.csv, .toml or .png), print its lawn area, start and regions, draw it",
     )
-    show.add_argument("file", metavar="FILE", help="ground map: .csv squares, .toml garden outlines or .png picture")
-    show.add_argument(
-        "--cell", type=_positive("m"), metavar="M",
-        help="cell size [m]: CSV squares' side (default 1), TOML rasterisation (default the file's or 0.1), "
-        "PNG resampling (default one pixel)",
-    )
+    show.add_argument("file", metavar="FILE", help=_MAP_HELP)
+    _add_cell_option(show)
     show.add_argument("--scale", type=_positive("m"), metavar="M", help="PNG only: metres per pixel")
     show.add_argument(
         "--legend", type=_legend, metavar="CLASS=#RRGGBB,...",
@@ -473,7 +499,8 @@ def _add_grow_command(commands) -> None:
     grow = commands.add_parser(
         "grow", help="grass growth under a mowing schedule: the lawn's height over weeks, the hours that keep it short",
     )
-    grow.add_argument("map", metavar="MAP", help="ground map file")
+    grow.add_argument("map", metavar="MAP", type=_path, help=_MAP_HELP)
+    _add_cell_option(grow)
     duration = grow.add_mutually_exclusive_group()
     duration.add_argument("--weeks", type=_positive("weeks"), default=4.0, help="simulated weeks (default %(default)g)")
     duration.add_argument("--days", type=_positive("days"), dest="run_days", metavar="DAYS", help="simulated days")
@@ -487,7 +514,9 @@ def _add_grow_command(commands) -> None:
                       help="growth rate [mm/day]; with --temperatures the rate at 20 °C (default %(default)g)")
     grow.add_argument("--temperatures", type=Path, metavar="FILE",
                       help="daily mean temperatures [°C], one a line from day 0 (PACE Turf's growth potential)")
-    grow.add_argument("--cutting-height", type=_positive("mm"), default=30.0, metavar="MM", help="(default %(default)g mm)")
+    grow.add_argument("--cutting-height", type=_positive("mm"), default=30.0, metavar="MM",
+                      help="the mower's cutting height [mm]: it cuts the grass to it, and the one-third rule keeps "
+                      "the lawn under 1.5 times it (default %(default)g mm)")
     grow.add_argument("--max-height", type=_positive("mm"), default=150.0, metavar="MM",
                       help="cap on the height, an assumption (default %(default)g mm)")
     grow.add_argument("--start-height", type=_positive("mm"), metavar="MM", help="the lawn's height at the start "
@@ -552,7 +581,7 @@ def _grow(args) -> str:
     from .files import write_table
     from .growth import Grass, Schedule, grow, hours_for_share, hours_summary, steady_state
 
-    [(_, ground)] = _read_maps([args.map])
+    [(_, ground)] = _read_maps([args.map], args.cell)
     lines = []
     if args.table is not None and args.table.parent and not args.table.parent.is_dir():
         raise UsageError(f"--table {args.table}: the folder {args.table.parent} does not exist")
@@ -797,10 +826,11 @@ def _check_out_dir(option: str, directory: Path) -> None:
         raise UsageError(f"{option} {directory}: not a directory")
 
 
-def _read_maps(paths) -> list:
+def _read_maps(paths, cell=None) -> list:
+    """The maps of ``paths``, each at the cell size ``cell`` [m] (``--cell``; ``None``: the file's own)."""
     from .maps import read_map
 
-    return [(path, read_map(path)) for path in paths]
+    return [(path, read_map(path, cell_size=cell)) for path in paths]
 
 
 # -- the commands --------------------------------------------------------------------------
@@ -809,7 +839,7 @@ def _read_maps(paths) -> list:
 def _simulate(args) -> str:
     from .strategies import STRATEGIES
 
-    [(_, ground)] = _read_maps([args.map])
+    [(_, ground)] = _read_maps([args.map], args.cell)
     duration_s = _check_run(args, [(args.map, ground)])
     if args.exact and not STRATEGIES[args.strategy].exact:
         raise UsageError(f"--strategy {args.strategy} needs a time step: use --dt, not --exact")
@@ -878,7 +908,7 @@ def _compare(args) -> str:
     from .experiments import compare_strategies
     from .strategies import STRATEGIES
 
-    grounds = _read_maps(args.maps)
+    grounds = _read_maps(args.maps, args.cell)
     duration_s = _check_run(args, grounds)
     strategies = args.strategies
     if args.exact:

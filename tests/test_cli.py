@@ -167,3 +167,23 @@ def test_bad_mower_options(capsys, maps_dir, argv, message):
     status, out, err = run(capsys, "simulate", maps_dir / "simple.csv", *argv)
     assert status == 2 and out == "" and err.count("\n") == 1
     assert message in err
+
+
+@pytest.mark.parametrize("command", ["simulate", "compare", "grow", "map"])
+def test_every_command_that_reads_a_map_names_the_formats_and_takes_cell(capsys, command):
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert ".csv squares" in text and ".toml garden outlines" in text and ".png picture" in text
+    assert "--cell M" in text
+
+
+def test_cell_reads_the_map_at_that_cell_size(capsys, maps_dir):
+    garden = str(maps_dir / "real_garden.toml")
+    assert main(["simulate", garden, "--cell", "0.25", "--minutes", "1", "--seed", "1", "--json"]) == 0
+    coarse = json.loads(capsys.readouterr().out)
+    assert main(["simulate", garden, "--cell", "0.5", "--minutes", "1", "--seed", "1", "--json"]) == 0
+    coarser = json.loads(capsys.readouterr().out)
+    assert coarse["lawn_area_m2"] != coarser["lawn_area_m2"] and coarse["n"] == 8 and coarser["n"] == 6
+    assert main(["simulate", garden, "--cell", "-1", "--minutes", "1"]) == 2
+    assert "argument --cell: must be > 0" in capsys.readouterr().err
