@@ -1292,6 +1292,13 @@ def _clock(seconds: float) -> str:
     return f"{int(hours)}:{int(minutes):02d}:{secs:04.1f}" if secs % 1 else f"{int(hours)}:{int(minutes):02d}:{int(secs):02d}"
 
 
+def _in_larger_unit(seconds: float) -> str:
+    """`` (10 min)`` for 600 s, `` (2 h)`` for 7200 s, nothing under a minute (``--minutes 10`` was ``0.167 h``)."""
+    if seconds >= 3600:
+        return f" ({seconds / 3600:.4g} h)"
+    return f" ({seconds / 60:.4g} min)" if seconds >= 60 else ""
+
+
 def _seed_line(s: dict) -> str:
     """How to repeat the runs from Python: ``--seed`` is the master seed, as ``run_many``'s (README, "Seeds")."""
     if s["runs"] == 1:
@@ -1314,7 +1321,7 @@ def _text_report(s: dict) -> str:
         + (f", body radius {s['body_radius']:g} m" if s["body_radius"] else "")
         + (f", edge pass every {s['edge_every']} session(s)" if s["edge_every"] else "")
         + ("" if not s.get("driving_label") else f", {s['driving_label']}"),
-        f"time      {s['duration_s']:g} s ({s['duration_s'] / 3600:.3g} h), {s['runs']} run(s), seed {s['seed']}",
+        f"time      {s['duration_s']:g} s{_in_larger_unit(s['duration_s'])}, {s['runs']} run(s), seed {s['seed']}",
         _seed_line(s),
     ]
     if len(s["checkpoints"]) > 1:

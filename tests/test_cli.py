@@ -187,3 +187,11 @@ def test_cell_reads_the_map_at_that_cell_size(capsys, maps_dir):
     assert coarse["lawn_area_m2"] != coarser["lawn_area_m2"] and coarse["n"] == 8 and coarser["n"] == 6
     assert main(["simulate", garden, "--cell", "-1", "--minutes", "1"]) == 2
     assert "argument --cell: must be > 0" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("argv", "shown"), [(["--minutes", "10"], "time      600 s (10 min), 1 run(s)"),
+                                             (["--hours", "1.1"], "time      3960 s (1.1 h), 1 run(s)"),
+                                             (["--seconds", "30"], "time      30 s, 1 run(s)")])
+def test_the_time_line_shows_the_duration_in_the_unit_given(capsys, maps_dir, argv, shown):
+    assert main(["simulate", str(maps_dir / "simple.csv"), *argv, "--seed", "1"]) == 0
+    assert shown in capsys.readouterr().out
