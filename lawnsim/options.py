@@ -68,7 +68,10 @@ def shown(value) -> str:
         return f"{value:.0f}"
     if isinstance(value, float):
         return repr(value)
-    text = repr(value)
+    try:
+        text = repr(value)
+    except ValueError:  # an int too long to print (sys.get_int_max_str_digits)
+        return "an integer of more than 4300 digits"
     return text if len(text) <= 40 else f"{text[:12]}...{text[-6:]} ({len(text)} characters)"
 
 
