@@ -69,8 +69,8 @@ def test_a_refused_value_is_one_line_naming_the_option_as_spelled_never_rounded(
 @pytest.mark.parametrize(("name", "value", "message"), [
     ("edge_every", 2**64, "edge_every must be a whole number in [0, 1,000,000], got 18446744073709551616"),
     ("edge_every", 2.0, "edge_every must be a whole number in [0, 1,000,000], got 2"),
-    ("edge_every", 10**5000, "edge_every must be a whole number in [0, 1,000,000], got an integer of more than 4300 "
-                             "digits"),
+    pytest.param("edge_every", 10**5000, "edge_every must be a whole number in [0, 1,000,000], got an integer of "
+                 "more than 4300 digits", id="edge_every-5000-digits"),
     ("cutting_width", 0, "cutting_width must lie in (0, 100], got 0"),
     ("cutting_width", 4e18, "cutting_width must lie in (0, 100], got 4e+18"),
     ("curvature", -10.5, "curvature must lie in [-10, 10], got -10.5"),
