@@ -31,7 +31,7 @@ import lawnsim
 from lawnsim._kernels import records
 from lawnsim._kernels.paths import path_buffer_size
 from lawnsim._kernels.walk import walk
-from lawnsim._kernels.weeks import GrowthOut, GrowthSpec, batch_grow
+from lawnsim._kernels.weeks import GrowthOut, batch_grow, growth_runs
 from lawnsim.battery import home_tree
 from lawnsim.growth import DAY_S, Grass, Schedule, grow
 from lawnsim.inputs import check_parameters, machine_record, motion_record, plan_record
@@ -80,7 +80,8 @@ class Runs:
             np.zeros(3, dtype=np.int64), np.empty((0, 2)), np.empty((0, 2)), np.empty(0),
             np.empty((path_buffer_size(rows, cols), 2)), np.empty(2), np.zeros(1, dtype=np.uint8),
         )
-        status = walk(self.grounds, self.motion, self.machine, self.plan, None, tally, np.uint32(self.seed), self.timer)
+        status = walk(self.grounds, self.motion, self.machine, self.plan, records.TODAYS_DRIVING, tally,
+                      np.uint32(self.seed), self.timer)
         assert status == records.OK, status
         return tally.final.copy()
 
@@ -89,13 +90,13 @@ class Runs:
         shape = (rows * self.k, cols * self.k)
         sample_t = np.arange(int(self.duration // every_s) + 1) * every_s
         s, q = len(sample_t), len(quantiles)
-        spec = GrowthSpec(0.0, sample_t, np.array([45.0]), np.array(quantiles, dtype=float), np.full(s, -1))
+        batch = growth_runs([self.seed], [self.timer.length], self.timer, self.growth, 0.0, sample_t, [45.0], quantiles,
+                            np.full(s, -1))
         out = GrowthOut(np.zeros((1, s)), np.zeros((1, s)), np.zeros((1, s, 1)), np.zeros((1, s, q)),
                         np.zeros((1, *shape)), np.zeros((1, *shape)), np.zeros((1, 0, *shape)),
                         np.zeros((1, 64 * 29, 2)), np.zeros((1, 3), dtype=np.int64), np.zeros(1, dtype=np.int64),
                         np.zeros((1, 2)), np.zeros(1, dtype=np.int64), np.zeros(1, dtype=np.uint8))
-        batch_grow(self.grounds, self.motion, self.machine, self.plan, None, self.timer, np.array([self.timer.length]),
-                   np.array([self.seed], dtype=np.uint32), self.growth, spec, out)
+        batch_grow(self.grounds, self.motion, self.machine, self.plan, records.TODAYS_DRIVING, batch, out)
         assert out.status[0] == records.OK, out.status
         return out.final[0].copy()
 

@@ -46,7 +46,7 @@ from ._kernels import records
 from ._kernels.growth import DAY
 from ._kernels.paths import path_buffer_size
 from ._kernels.records import Growth
-from ._kernels.weeks import GrowthOut, GrowthSpec, batch_grow
+from ._kernels.weeks import GrowthOut, batch_grow, growth_runs
 from .battery import Battery
 from .coverage import lawn_pixels
 from .defaults import DEFAULT_CUTTING_WIDTH, DEFAULT_N, MAX_REDRAWS, MOWER_SPEED
@@ -186,7 +186,7 @@ class Grass:
         """The kernels' :data:`lawnsim._kernels.records.Growth` for a run of ``days`` days (rates in mm/s)."""
         rate = np.ascontiguousarray(self.daily_rates(days) / DAY_S, dtype=np.float64)
         rise = np.concatenate([[0.0], np.cumsum(rate[:-1] * DAY_S)])
-        return Growth(rate, rise, self.cutting_height_mm, self.max_height_mm, self.start_height)
+        return Growth(rate, rise, float(self.cutting_height_mm), float(self.max_height_mm), float(self.start_height))
 
     def columns(self) -> dict:
         """The table columns that describe the grass."""
@@ -245,7 +245,7 @@ class Schedule:
 
     def record(self) -> records.Schedule:
         """The kernels' :data:`lawnsim._kernels.records.Schedule`."""
-        return records.Schedule(True, 3600.0 * self.start_hour, 3600.0 * self.hours_per_day, self.days_mask)
+        return records.Schedule(True, 3600.0 * self.start_hour, 3600.0 * self.hours_per_day, int(self.days_mask))
 
     def columns(self) -> dict:
         """The table columns that describe the schedule."""
@@ -613,9 +613,9 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     motion = motion_record(ground, params, max_redraws, model)
     machine = machine_record(ground, params, model)
     plan = plan_record(ground, params, model)
-    behaviour = behaviour_record(ground, params, model)  # None for today's driving
-    spec = GrowthSpec(window_start_s, all_t, thresholds, quantiles, snap)
-    timer = schedule.record()
+    behaviour = behaviour_record(ground, params, model)
+    batch = growth_runs(seeds, 3600.0 * hours, schedule.record(), growth, window_start_s, all_t, thresholds, quantiles,
+                        snap)
     while True:
         out = GrowthOut(
             np.zeros((runs, S)), np.zeros((runs, S)), np.zeros((runs, S, K)), np.zeros((runs, S, Q)),
@@ -623,8 +623,8 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
             np.zeros((runs, event_rows, 2)), np.zeros((runs, 3), dtype=np.int64), np.zeros(runs, dtype=np.int64),
             np.zeros((runs, 2)), np.zeros(runs, dtype=np.int64), np.zeros(1, dtype=np.uint8),
         )
-        _run_batch(grounds, motion, machine, plan, behaviour, timer, 3600.0 * hours, seeds, growth, spec, out,
-                   progress, desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
+        _run_batch(grounds, motion, machine, plan, behaviour, batch, out, progress,
+                   desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
         if np.any(out.status == records.EVENTS_FULL):
             event_rows = int(out.counter[:, records.N_EVENTS].max())
             continue
@@ -660,17 +660,16 @@ def _threads() -> int:
     return numba.get_num_threads()
 
 
-def _run_batch(grounds, motion, machine, plan, behaviour, timer, lengths, seeds, growth, spec, out, progress, desc):
+def _run_batch(grounds, motion, machine, plan, behaviour, batch, out, progress, desc):
     """One call of the parallel kernel, with a progress bar fed by the samples the runs have taken."""
     from tqdm.auto import tqdm
 
-    total = len(seeds) * len(spec.sample_t)
+    total = len(batch.seeds) * len(batch.sample_t)
     with tqdm(total=total, desc=desc, unit="sample", delay=2.0, leave=False, disable=not progress) as bar:
         def poll():
             bar.update(int(out.progress.sum()) - bar.n)
 
-        call_kernel(batch_grow, grounds, motion, machine, plan, behaviour, timer,
-                    np.ascontiguousarray(lengths, dtype=float), seeds, growth, spec, out, stop=out.stop,
+        call_kernel(batch_grow, grounds, motion, machine, plan, behaviour, batch, out, stop=out.stop,
                     poll=poll if progress else None)
         poll()
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._kernels.records import BOUNCE_CODES, Behaviour, Ground, Machine, Motion, Plan
+from ._kernels.records import BOUNCE_CODES, TODAYS_DRIVING, Behaviour, Ground, Machine, Motion, Plan
 from .battery import no_home_tree
 from .body import Workspace, workspace
 from .coverage import lawn_pixel_count, pixels_per_cell
@@ -238,8 +238,7 @@ def machine_record(ground: GroundMap, params: Parameters, mower: Mower) -> Machi
             limit = MAX_STEPS + 1
             run = float(max(1, round(min(limit, battery.run_s / params.dt))))
             charge = float(round(min(limit, battery.charge_s / params.dt)))
-    body = space.length_in_cells(mower.body_radius) if mower.body_radius > 0.0 else 0.0
-    return Machine(space.pixels, radius, run, charge, body)
+    return Machine(int(space.pixels), float(radius), float(run), float(charge))
 
 
 def plan_record(ground: GroundMap, params: Parameters, mower: Mower) -> Plan:
@@ -285,17 +284,16 @@ def _onto_half_cells(points: np.ndarray) -> np.ndarray:
     return np.where(np.abs(points - half) < 1e-9, half, points)
 
 
-def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Behaviour | None:
+def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Behaviour:
     """The driving options (:mod:`lawnsim.driving`) in the kernels' units: cells, radians, seconds;
-    ``None`` for today's mower (every option at its default), for which the kernels are compiled
-    without the driving code.
+    :data:`lawnsim._kernels.records.TODAYS_DRIVING` (the neutral values) for today's mower.
 
     Every field has the same type whatever the options (float64, int64 for the rule, bool
     for ``drifts``), so that the kernels are compiled once for all of them.
     """
     d = mower.driving
     if d.is_default:
-        return None
+        return TODAYS_DRIVING
     space = kernel_space(ground, params, mower)
     c = space.map_cell / space.split  # [m] a cell of the kernels' grid (the body's finer grid with a body)
     lo, hi = d.turn_range_deg if d.turn_range_deg is not None else (0.0, 0.0)

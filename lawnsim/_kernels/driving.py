@@ -51,8 +51,6 @@ LENGTH_EPS = 1e-9  # [cells] a distance to go below this is reached (exact motio
 MIRRORS = 4  # reflections in a row in search of a free heading (a corner needs two)
 
 Wander = namedtuple("Wander", ["wait", "debt", "to_turn", "to_slip", "slip_left"])
-NO_WANDER = Wander(0.0, 0.0, INF, INF, 0.0)
-"""The state of a mower without driving options (a compile-time constant): nothing waits, nothing comes."""
 
 
 @kernel

@@ -28,6 +28,12 @@ DAY = 86400.0  # [s]
 
 
 @kernel
+def recording(sward):
+    """Whether ``sward`` records growth: ``False`` for :data:`lawnsim._kernels.records.NO_SWARD` (no room)."""
+    return sward.last.shape[0] > 0
+
+
+@kernel
 def growth_to(growth, t):
     """``G(t)`` [mm]: the growth from ``t = 0`` to ``t`` [s] (``t >= 0``)."""
     last = growth.rate.shape[0] - 1
@@ -290,7 +296,7 @@ def flush_samples(lawn, n, cut_map, sward, t):
 def close_sward(lawn, n, cut_map, sward, t_end):
     """The end of a run at ``t_end`` [s]: the samples not taken yet (all at or before ``t_end``), and
     every lawn pixel's height since its last cut added to ``area`` and ``peak``."""
-    if sward.last.shape[0] == 0:
+    if not recording(sward):
         return
     k = sward.next[0]
     while k < sward.sample_t.shape[0]:

@@ -12,10 +12,9 @@ where to go next; each motion rule is one small function, selected by ``Plan.cod
 - :func:`spiral_step` — ``SPIRAL``: one step of an outward Archimedean spiral.
 - routes (``ROUTE``) are followed waypoint by waypoint by the walk itself.
 
-:func:`new_heading` is the one place that maps a code to its rule at an obstacle;
-:func:`drive_heading` is its twin for a mower with the driving options, whose bounce
-rule (``Behaviour.bounce``, :mod:`lawnsim._kernels.driving`) gives the random headings
-of ``RANDOM`` and ``GREEDY``.
+:func:`new_heading` is the one place that maps a code to its rule at an obstacle; the
+bounce rule (``Behaviour.bounce``, :mod:`lawnsim._kernels.driving`) gives the random
+headings of ``RANDOM`` and ``GREEDY``.
 A new rule is a function here plus one line there (and a registration in
 :mod:`lawnsim.strategies`, which records which motions it supports).
 
@@ -91,9 +90,7 @@ def uniform_heading(ground, motion, state, drive, step):
 @kernel
 def candidate_base(ground, behaviour, state, step):
     """What a bounce rule draws its candidates around: the heading itself, or for ``REFLECT`` its mirror
-    image. ``behaviour`` ``None`` (today's mower) compiles to the first alone."""
-    if behaviour is None:
-        return state.ux, state.uy
+    image."""
     if behaviour.bounce == UNIFORM:
         return state.ux, state.uy
     return rule_base(ground, behaviour, state, step)
@@ -101,10 +98,8 @@ def candidate_base(ground, behaviour, state, step):
 
 @kernel
 def candidate_heading(behaviour, base_ux, base_uy):
-    """A candidate heading from the bounce rule: uniform (:func:`random_direction`; also for ``behaviour``
-    ``None``, which compiles to it alone), or the ``REFLECT`` or ``TURN`` rule's around ``base``."""
-    if behaviour is None:
-        return random_direction()
+    """A candidate heading from the bounce rule: uniform (:func:`random_direction`, today's), or the
+    ``REFLECT`` or ``TURN`` rule's around ``base``."""
     if behaviour.bounce == UNIFORM:
         return random_direction()
     return rule_heading(behaviour, base_ux, base_uy)
@@ -115,8 +110,8 @@ def greedy_heading(ground, motion, machine, plan, behaviour, tally, state, step)
     """The ``greedy`` bounce: of ``plan.greedy_candidates`` free random headings, the one whose
     ray to the wall crosses the most lawn pixels not cut yet; ties go to the first.
 
-    The candidates are drawn from the bounce rule (:func:`candidate_heading`; ``behaviour``
-    ``None``: uniform headings, today's). ``step`` [cells] is the step about to be taken (0 for
+    The candidates are drawn from the bounce rule (:func:`candidate_heading`; uniform headings for
+    today's mower). ``step`` [cells] is the step about to be taken (0 for
     exact motion). Returns ``(found, ux, uy)``; ``found`` is False after ``max_redraws`` draws
     without a free heading.
     """
@@ -144,23 +139,14 @@ def greedy_heading(ground, motion, machine, plan, behaviour, tally, state, step)
     return found > 0, best_ux, best_uy
 
 
-@hot
-def new_heading(ground, motion, machine, plan, tally, state, drive):
-    """The strategy's new heading at an obstacle, today's rules: ``(found, state, drive)``."""
-    step = 0.0 if motion.exact else motion.v * motion.dt
-    if plan.code == GREEDY:
-        found, ux, uy = greedy_heading(ground, motion, machine, plan, None, tally, state, step)
-        return found, State(state.x, state.y, ux, uy, state.clock), drive
-    return uniform_heading(ground, motion, state, drive, step)
-
-
 @kernel
-def drive_heading(ground, motion, machine, plan, behaviour, tally, state, drive, step):
-    """The strategy's new heading at an obstacle with the driving options: ``(found, state, drive)``.
+def new_heading(ground, motion, machine, plan, behaviour, tally, state, drive, step):
+    """The strategy's new heading at an obstacle: ``(found, state, drive)``.
 
-    The bounce rule is ``behaviour.bounce`` (:mod:`lawnsim._kernels.driving`), from which
-    ``greedy`` draws its candidates; ``step`` [cells] is the step a stepped mower is about to
-    take (a slip episode's is shorter), 0 for exact motion.
+    The bounce rule is ``behaviour.bounce`` (:mod:`lawnsim._kernels.driving`; ``UNIFORM``, the
+    seed model's, for today's mower), from which ``greedy`` draws its candidates; ``step``
+    [cells] is the step a stepped mower is about to take (a slip episode's is shorter), 0 for
+    exact motion.
     """
     if plan.code == GREEDY:
         found, ux, uy = greedy_heading(ground, motion, machine, plan, behaviour, tally, state, step)

@@ -34,9 +34,8 @@ Machine
     ``n``: pixels per cell; ``radius``: the cutting disc's radius [cells], 0 for the
     point cutter; ``run`` and ``charge``: the battery's cutting and charging time on
     the motion's clock (steps when stepped, seconds when exact), ``run <= 0`` for no
-    battery; ``body``: the chassis radius [cells] (0: a point). With a body the
-    kernels do not look at it: ``Ground.free`` is then the configuration space of the
-    body's centre (:mod:`lawnsim.body`), on a grid of one cell per coverage pixel.
+    battery. A body (:mod:`lawnsim.body`) is not a field: ``Ground.free`` is then the
+    configuration space of the body's centre, on a grid of one cell per coverage pixel.
 Plan
     ``code``: the strategy's motion rule (:data:`RANDOM`, :data:`SPIRAL`,
     :data:`GREEDY`, :data:`ROUTE`); ``route`` float64 (P, 2): the closed route of a
@@ -60,9 +59,10 @@ Behaviour
     episodes; ``turn_speed`` [rad/s], 0 for turning on the spot in no time; ``chord``
     [cells], the longest straight piece of an exact curved path (``inf`` when the heading
     does not drift); ``drifts``: whether any of the random turns, curvature, heading noise
-    or slip is on. Today's mower (every option at its default) passes ``None`` instead of a
-    ``Behaviour``, and numba compiles the walk without the driving code: today's moves, bit
-    for bit, and today's compile time.
+    or slip is on. Today's mower (every option at its default) passes :data:`TODAYS_DRIVING`,
+    the neutral values (uniform bounces, nothing drifts, instant turns), with which the
+    moves draw exactly today's random numbers: today's moves, bit for bit. Every field has
+    one type whatever the options, so the walk is compiled once for all of them.
 Tally
     What a run writes: ``cut_map`` bool (rows*n, cols*n); ``first_cut`` float64, the
     first-cut time [s] of each pixel (``inf`` if never), or shape (0, 0) to skip it;
@@ -72,9 +72,9 @@ Tally
     phase; ``trace`` float64 (T, 2) [cells] and ``trace_t`` (T,) [s] (empty: no trace);
     ``path`` float64 (P, 2): scratch for the way home; ``final`` float64 (2,): the last
     position; ``stop`` uint8 (1,): set to 1 from another thread to interrupt the run;
-    ``sward`` the grass-growth recorder (:data:`Sward`), or ``None`` (:data:`NO_SWARD`, the
-    default) to record first cuts only — a different type, so that a walk without growth
-    compiles none of the growth code.
+    ``sward`` the grass-growth recorder (:data:`Sward`); :data:`NO_SWARD` (the default), a
+    ``Sward`` of empty arrays, records first cuts only. It has the type of a growth run's
+    ``Sward``, so that one compiled walk serves both (:func:`recording`).
 Schedule
     The mowing timer (:mod:`lawnsim._kernels.schedule`): ``on`` (False: the mower mows
     whenever the run has time, as without a timer); ``start`` [s after midnight] and
@@ -99,7 +99,19 @@ Sward
     outputs ``mean`` (S,), ``top`` (S,) [mm], ``above`` (S, K) (the fraction of the lawn
     taller than each threshold), ``quant`` (S, Q) [mm]; ``scratch`` float64 (lawn
     pixels,) and ``bins`` int64 (B,), room for the quantiles' selection; ``next`` int64
-    (1,), the samples taken so far.
+    (1,), the samples taken so far. A ``Sward`` whose ``last`` is empty (:data:`NO_SWARD`)
+    records nothing.
+
+One type per record
+-------------------
+numba compiles a kernel once for each combination of its arguments' *types*, and a
+record's type is that of each of its fields. So the options are values, never types:
+no field is ``None`` in one run and an array in another, a length of an array is its
+shape (not a tuple of another length), a flag is a ``bool`` and a count an ``int64``
+whatever the option, and a float field is a float even when an option sets it to a
+whole number. The wrappers (:mod:`lawnsim.inputs`, :mod:`lawnsim.growth`) build them so;
+``tests/test_kernel_types.py`` checks that the runs of every feature compile each kernel
+once.
 """
 
 from __future__ import annotations
@@ -110,7 +122,7 @@ import numpy as np
 
 __all__ = [
     "Ground", "Motion", "Machine", "Plan", "Behaviour", "Tally", "SeedTally", "Schedule", "Growth", "Sward",
-    "NO_SCHEDULE", "NO_SWARD", "PARKED",
+    "NO_SCHEDULE", "NO_SWARD", "TODAYS_DRIVING", "PARKED",
     "OK", "TRAPPED", "TRACE_FULL", "EVENTS_FULL", "INTERRUPTED", "TOO_MANY_MOVES",
     "MOW", "HOME", "CHARGE", "BACK", "EDGE", "PHASE_NAMES",
     "RANDOM", "SPIRAL", "GREEDY", "ROUTE", "UNIFORM", "REFLECT", "TURN", "BOUNCE_CODES",
@@ -119,7 +131,7 @@ __all__ = [
 
 Ground = namedtuple("Ground", ["free", "lawn", "cell", "x0", "y0", "home"])
 Motion = namedtuple("Motion", ["v", "exact", "dt", "steps", "duration", "max_redraws", "max_moves"])
-Machine = namedtuple("Machine", ["n", "radius", "run", "charge", "body"])
+Machine = namedtuple("Machine", ["n", "radius", "run", "charge"])
 Plan = namedtuple(
     "Plan",
     ["code", "route", "spiral_pitch", "spiral_bounces", "spiral_clearance", "greedy_candidates", "edge", "edge_every"],
@@ -136,8 +148,18 @@ Sward = namedtuple(
               "top", "above", "quant", "maps", "scratch", "bins", "next"]
 )
 
-NO_SWARD = None  # Tally.sward of a run that records no growth
 NO_SCHEDULE = Schedule(False, 0.0, 0.0, 0)
+
+
+def _empty(*shape, dtype=np.float64):
+    return np.empty(shape, dtype=dtype)
+
+
+NO_SWARD = Sward(  # Tally.sward of a run that records no growth: the types of a growth run's, no room
+    Growth(_empty(1), _empty(1), 0.0, 0.0, 0.0), _empty(0, 0), _empty(0, 0), 0.0, _empty(0, 0), _empty(0, 0),
+    _empty(0), _empty(0), _empty(0), _empty(0, dtype=np.int64), _empty(0), _empty(0), _empty(0, 0), _empty(0, 0),
+    _empty(0, 0, 0), _empty(0), _empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64),
+)
 Tally = namedtuple(
     "Tally", ["cut_map", "first_cut", "cut_times", "counter", "events", "trace", "trace_t", "path", "final", "stop",
               "sward"],
@@ -177,6 +199,9 @@ UNIFORM = 0  # the seed model: a uniformly random new heading
 REFLECT = 1  # specular reflection off the wall met, plus a uniform jitter
 TURN = 2  # a turn by an angle drawn from a range, left or right
 BOUNCE_CODES = {"uniform": UNIFORM, "reflect": REFLECT, "turn": TURN}
+
+TODAYS_DRIVING = Behaviour(UNIFORM, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, np.inf, False)
+"""The driving options all at their defaults (``lawnsim.driving.Driving()``): today's mower."""
 
 # Slots of Tally.counter.
 N_CUT = 0

@@ -37,18 +37,15 @@ from numba import njit, prange
 
 from . import entry, hot, kernel
 from .cutting import Segment, cut_move
-from .driving import (
-    NO_WANDER, cut_move_at, drift, owe_turn, piece_limit, speed_factor, start_wander, turn_seconds, with_wait,
-)
+from .driving import cut_move_at, drift, owe_turn, piece_limit, speed_factor, start_wander, turn_seconds, with_wait
 from .grid import heading_is_free, onto_wall, point_is_free, ray_to_wall
 from .moves import (
-    Drive, State, drive_heading, leaving_station, new_heading, random_direction, spiral_step, with_redraws,
-    with_route_index,
+    Drive, State, leaving_station, new_heading, random_direction, spiral_step, with_redraws, with_route_index,
 )
 from .paths import advance, plan_home, way_back
 from .records import (
     BACK, CHARGE, EDGE, EVENTS_FULL, HOME, INTERRUPTED, MOW, N_CUT, N_EVENTS, N_TRACE, OK, PARKED, ROUTE, SPIRAL,
-    TOO_MANY_MOVES, TRACE_FULL, TRAPPED, NO_SCHEDULE, Tally,
+    TOO_MANY_MOVES, TRACE_FULL, TRAPPED, NO_SCHEDULE, Growth, Sward, Tally,
 )
 from .schedule import next_opening, window_end
 
@@ -59,6 +56,10 @@ CLOCK_SLACK = 1e-12  # relative slack of a timed run's clock comparisons (about 
 Checks = namedtuple("Checks", ["checkpoint_s", "level_pixels"])
 """What a batch run reports: coverage counts at the times ``checkpoint_s`` [s] (sorted), and the
 time at which each count of ``level_pixels`` (sorted) is reached."""
+Mover = namedtuple("Mover", ["state", "drive", "wander"])
+"""What the MOW phase's moves take and return: where the mower is (:data:`lawnsim._kernels.moves.State`),
+the strategy's memory (:data:`lawnsim._kernels.moves.Drive`) and the driving options'
+(:data:`lawnsim._kernels.driving.Wander`)."""
 Results = namedtuple("Results", ["cut_at_checkpoint", "time_at_level", "status", "final", "stop"])
 """A batch's outputs, one row per run: ``cut_at_checkpoint`` int64 (R, C), ``time_at_level`` float64
 (R, L) (``inf`` if never), ``status`` int64 (R,), ``final`` float64 (R, 2); ``stop`` uint8 (1,) is the
@@ -99,13 +100,22 @@ def seconds(motion, clock):
     return clock if motion.exact else clock * motion.dt
 
 
-# -- moves of the MOW phase -------------------------------------------------------------------
+# -- moves of the MOW phase (the driving options: lawnsim._kernels.driving) ---------------------
 
 
 @hot
-def _mow_step(ground, motion, machine, plan, tally, state, drive):
-    """One step of the strategy. Returns ``(status, state, drive)``."""
-    step = motion.v * motion.dt
+def _mow_step(ground, motion, machine, plan, behaviour, tally, mover):
+    """One step of the strategy: along the route or the spiral, else straight on, bouncing at an
+    obstacle by the bounce rule. With the driving options (``docs/model.md``, "Driving") the mower
+    stands still while a turn takes time, steps at the slip episode's speed and its heading drifts
+    after a straight step; today's mower (:data:`lawnsim._kernels.records.TODAYS_DRIVING`) does none
+    of these. Returns ``(status, mover)``."""
+    state, drive, wander = mover
+    if wander.wait > 0.0:  # turning on the spot: a step standing still, cutting nothing new
+        state = State(state.x, state.y, state.ux, state.uy, state.clock + 1.0)
+        record_position(motion, tally, state)
+        return OK, Mover(state, drive, with_wait(wander, wander.wait - 1.0))
+    step = motion.v * motion.dt * speed_factor(behaviour, wander)
     x0 = state.x
     y0 = state.y
     x = x0
@@ -113,6 +123,7 @@ def _mow_step(ground, motion, machine, plan, tally, state, drive):
     ux = state.ux
     uy = state.uy
     moved = False
+    stand = False
     if plan.code == ROUTE:
         x, y, index, _ = advance(plan.route, plan.route.shape[0], drive.route_index, x, y, step, True)
         drive = with_route_index(drive, index)
@@ -129,22 +140,24 @@ def _mow_step(ground, motion, machine, plan, tally, state, drive):
     if not moved:
         bounces_left = drive.bounces_left
         clear = drive.clear
-        cx = x + step * ux
-        cy = y + step * uy
-        if not point_is_free(ground.free, cx, cy)[0]:
-            found, turned, drive = new_heading(ground, motion, machine, plan, tally, State(x, y, ux, uy, state.clock),
-                                               drive)
+        if not point_is_free(ground.free, x + step * ux, y + step * uy)[0]:
+            found, turned, drive = new_heading(ground, motion, machine, plan, behaviour, tally,
+                                               State(x, y, ux, uy, state.clock), drive, step)
             if not found:
-                return TRAPPED, state, drive
+                return TRAPPED, Mover(state, drive, wander)
+            if behaviour.turn_speed > 0.0:  # the turn takes time: stand still for it first
+                wander = owe_turn(motion, wander, turn_seconds(behaviour, ux, uy, turned.ux, turned.uy))
+                if wander.wait > 0.0:
+                    stand = True
+                    wander = with_wait(wander, wander.wait - 1.0)
             ux = turned.ux
             uy = turned.uy
-            cx = x + step * ux
-            cy = y + step * uy
             bounces_left -= 1
             clear = 0.0
-        x = cx
-        y = cy
-        clear += step
+        if not stand:
+            x = x0 + step * ux
+            y = y0 + step * uy
+            clear += step
         if plan.code == SPIRAL and bounces_left <= 0 and clear >= plan.spiral_clearance:
             drive = Drive(drive.route_index, drive.redraws, True, x, y, 0.0, bounces_left, clear)  # a new spiral here
         else:
@@ -152,10 +165,15 @@ def _mow_step(ground, motion, machine, plan, tally, state, drive):
                           bounces_left, clear)
     clock = state.clock + 1.0
     t = clock * motion.dt
-    cut_move(ground, motion, machine, tally, Segment(x0, y0, x, y, t - motion.dt, t))
+    if not stand:
+        cut_move(ground, motion, machine, tally, Segment(x0, y0, x, y, t - motion.dt, t))
+        if behaviour.drifts and not moved:  # a straight step: the heading drifts, slip and random turns
+            ux, uy, wander, turning = drift(behaviour, ux, uy, wander, step)
+            if turning > 0.0:
+                wander = owe_turn(motion, wander, turning)
     state = State(x, y, ux, uy, clock)
     record_position(motion, tally, state)
-    return OK, state, drive
+    return OK, Mover(state, drive, wander)
 
 
 @hot
@@ -185,118 +203,19 @@ def drive_to(ground, motion, machine, tally, state, tx, ty, t_end):
 
 
 @hot
-def _mow_exact(ground, motion, machine, plan, tally, state, drive, t_end):
-    """One straight move of the strategy, ending at the wall, the next route waypoint or ``t_end`` [s].
-    Returns ``(status, state, drive)``."""
-    if plan.code == ROUTE:
-        if t_end - state.clock <= EPS:
-            return OK, state, drive
-        index = drive.route_index
-        state, reached = drive_to(ground, motion, machine, tally, state, plan.route[index, 0], plan.route[index, 1],
-                                  t_end)
-        if reached:
-            index += 1
-            if index == plan.route.shape[0]:
-                index = 1  # the route is closed: its last point is its first
-        return OK, state, with_route_index(drive, index)
-    x = state.x
-    y = state.y
-    t = state.clock
-    if not heading_is_free(ground.free, x, y, state.ux, state.uy):
-        found, state, drive = new_heading(ground, motion, machine, plan, tally, state, drive)
-        if not found:
-            return TRAPPED, state, drive
-    ux = state.ux
-    uy = state.uy
-    length, axis = ray_to_wall(ground.free, x, y, ux, uy, motion.v * (t_end - t))
-    bx = x + length * ux
-    by = y + length * uy
-    if axis == 0 or axis == 2:  # snap onto the grid line that was hit
-        bx = float(round(bx))
-    if axis == 1 or axis == 2:
-        by = float(round(by))
-    if axis == -1:
-        bx, by = onto_wall(ground.free, bx, by)
-    dt_move = length / motion.v
-    cut_move(ground, motion, machine, tally, Segment(x, y, bx, by, t, t + dt_move))
-    if length > 0.0:
-        drive = with_redraws(drive, 0)
-    else:  # a zero-length move (a heading grazing a corner) counts as a redraw
-        drive = with_redraws(drive, drive.redraws + 1)
-        if drive.redraws > motion.max_redraws:
-            return TRAPPED, state, drive
-    state = State(bx, by, ux, uy, t + dt_move)
-    record_position(motion, tally, state)
-    return OK, state, drive
-
-
-# -- moves of the MOW phase with the driving options (lawnsim._kernels.driving) ---------------
-
-
-@hot
-def _drive_step(ground, motion, machine, plan, behaviour, tally, state, drive, wander):
-    """One step of a reactive strategy with the driving options (``docs/model.md``, "Driving"):
-    :func:`_mow_step`, but standing still while a turn takes time, at the slip episode's speed,
-    and with the heading's drift after a straight step. Returns ``(status, state, drive, wander)``."""
-    if wander.wait > 0.0:  # turning on the spot: a step standing still, cutting nothing new
-        state = State(state.x, state.y, state.ux, state.uy, state.clock + 1.0)
-        record_position(motion, tally, state)
-        return OK, state, drive, with_wait(wander, wander.wait - 1.0)
-    step = motion.v * motion.dt * speed_factor(behaviour, wander)
-    x0 = state.x
-    y0 = state.y
-    x = x0
-    y = y0
-    ux = state.ux
-    uy = state.uy
-    moved = False
-    stand = False
-    if drive.spiralling:
-        moved, x, y, theta = spiral_step(ground, plan, state, drive, step)
-        if moved:
-            drive = Drive(drive.route_index, drive.redraws, True, drive.cx, drive.cy, theta, drive.bounces_left,
-                          drive.clear)
-        else:  # the spiral is blocked: bounce off in a random direction for a while
-            ux, uy = random_direction()
-            drive = Drive(drive.route_index, drive.redraws, False, drive.cx, drive.cy, drive.theta,
-                          plan.spiral_bounces, 0.0)
-    if not moved:
-        bounces_left = drive.bounces_left
-        clear = drive.clear
-        if not point_is_free(ground.free, x + step * ux, y + step * uy)[0]:
-            found, turned, drive = drive_heading(ground, motion, machine, plan, behaviour, tally,
-                                                 State(x, y, ux, uy, state.clock), drive, step)
-            if not found:
-                return TRAPPED, state, drive, wander
-            if behaviour.turn_speed > 0.0:  # the turn takes time: stand still for it first
-                wander = owe_turn(motion, wander, turn_seconds(behaviour, ux, uy, turned.ux, turned.uy))
-                if wander.wait > 0.0:
-                    stand = True
-                    wander = with_wait(wander, wander.wait - 1.0)
-            ux = turned.ux
-            uy = turned.uy
-            bounces_left -= 1
-            clear = 0.0
-        if not stand:
-            x = x0 + step * ux
-            y = y0 + step * uy
-            clear += step
-        if plan.code == SPIRAL and bounces_left <= 0 and clear >= plan.spiral_clearance:
-            drive = Drive(drive.route_index, drive.redraws, True, x, y, 0.0, bounces_left, clear)  # a new spiral here
-        else:
-            drive = Drive(drive.route_index, drive.redraws, drive.spiralling, drive.cx, drive.cy, drive.theta,
-                          bounces_left, clear)
-    clock = state.clock + 1.0
-    t = clock * motion.dt
-    if not stand:
-        cut_move(ground, motion, machine, tally, Segment(x0, y0, x, y, t - motion.dt, t))
-        if behaviour.drifts and not moved:  # a straight step: the heading drifts, slip and random turns
-            ux, uy, wander, turning = drift(behaviour, ux, uy, wander, step)
-            if turning > 0.0:
-                wander = owe_turn(motion, wander, turning)
-    state = State(x, y, ux, uy, clock)
-    record_position(motion, tally, state)
-    return OK, state, drive, wander
+def _route_exact(ground, motion, machine, plan, tally, state, drive, t_end):
+    """Exact motion along a route: one straight move toward its next waypoint, ending there or at
+    ``t_end`` [s]. Returns ``(state, drive)``."""
+    if t_end - state.clock <= EPS:
+        return state, drive
+    index = drive.route_index
+    state, reached = drive_to(ground, motion, machine, tally, state, plan.route[index, 0], plan.route[index, 1],
+                              t_end)
+    if reached:
+        index += 1
+        if index == plan.route.shape[0]:
+            index = 1  # the route is closed: its last point is its first
+    return state, with_route_index(drive, index)
 
 
 @kernel
@@ -308,23 +227,29 @@ def stand_still(motion, tally, state, span):
 
 
 @hot
-def _drive_exact(ground, motion, machine, plan, behaviour, tally, state, drive, wander, t_end):
-    """One straight move of a reactive strategy with the driving options (``docs/model.md``,
-    "Driving"): :func:`_mow_exact`, but a turn that takes time is a move standing still, and when
-    the heading drifts a move also ends at the end of a chord, at a random turn and at the start
-    or the end of a slip episode. Returns ``(status, state, drive, wander)``."""
+def _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end):
+    """One straight move of the strategy, ending at the wall, the next route waypoint or ``t_end`` [s].
+
+    With the driving options (``docs/model.md``, "Driving") a turn that takes time is a move
+    standing still, and when the heading drifts a move also ends at the end of a chord, at a
+    random turn and at the start or the end of a slip episode (today's mower,
+    :data:`lawnsim._kernels.records.TODAYS_DRIVING`: none of these). Returns ``(status, mover)``."""
+    state, drive, wander = mover
+    if plan.code == ROUTE:
+        state, drive = _route_exact(ground, motion, machine, plan, tally, state, drive, t_end)
+        return OK, Mover(state, drive, wander)
     x = state.x
     y = state.y
     t = state.clock
     if not heading_is_free(ground.free, x, y, state.ux, state.uy):
         before = state
-        found, state, drive = drive_heading(ground, motion, machine, plan, behaviour, tally, state, drive, 0.0)
+        found, state, drive = new_heading(ground, motion, machine, plan, behaviour, tally, state, drive, 0.0)
         if not found:
-            return TRAPPED, state, drive, wander
+            return TRAPPED, Mover(state, drive, wander)
         if behaviour.turn_speed > 0.0:  # the turn takes time: stand still for it, then move
             turning = turn_seconds(behaviour, before.ux, before.uy, state.ux, state.uy)
             if turning > 0.0:
-                return OK, stand_still(motion, tally, state, min(turning, t_end - t)), drive, wander
+                return OK, Mover(stand_still(motion, tally, state, min(turning, t_end - t)), drive, wander)
     ux = state.ux
     uy = state.uy
     speed = motion.v * speed_factor(behaviour, wander)
@@ -347,7 +272,7 @@ def _drive_exact(ground, motion, machine, plan, behaviour, tally, state, drive, 
     else:  # a zero-length move (a heading grazing a corner) counts as a redraw
         drive = with_redraws(drive, drive.redraws + 1)
         if drive.redraws > motion.max_redraws:
-            return TRAPPED, state, drive, wander
+            return TRAPPED, Mover(state, drive, wander)
     state = State(bx, by, ux, uy, t + dt_move)
     record_position(motion, tally, state)
     if behaviour.drifts and length > 0.0:
@@ -355,26 +280,16 @@ def _drive_exact(ground, motion, machine, plan, behaviour, tally, state, drive, 
         state = State(bx, by, ux, uy, state.clock)
         if turning > 0.0 and t_end - state.clock > EPS:
             state = stand_still(motion, tally, state, min(turning, t_end - state.clock))
-    return OK, state, drive, wander
+    return OK, Mover(state, drive, wander)
 
 
 @hot
-def mow(ground, motion, machine, plan, behaviour, tally, state, drive, wander, t_end):
-    """One move of the MOW phase (a step, or a straight move ending by ``t_end`` [clock]).
-
-    Today's moves for today's mower (``behaviour`` ``None``: numba then compiles nothing
-    else), else those of :func:`_drive_step` and :func:`_drive_exact`, which follow the
-    driving options and keep their state in ``wander``. Returns ``(status, state, drive, wander)``.
-    """
-    if behaviour is None:
-        if motion.exact:
-            status, state, drive = _mow_exact(ground, motion, machine, plan, tally, state, drive, t_end)
-        else:
-            status, state, drive = _mow_step(ground, motion, machine, plan, tally, state, drive)
-        return status, state, drive, wander
+def mow(ground, motion, machine, plan, behaviour, tally, mover, t_end):
+    """One move of the MOW phase: a step (:func:`_mow_step`), or a straight move ending by ``t_end``
+    [clock] (:func:`_mow_exact`). Returns ``(status, mover)``."""
     if motion.exact:
-        return _drive_exact(ground, motion, machine, plan, behaviour, tally, state, drive, wander, t_end)
-    return _drive_step(ground, motion, machine, plan, behaviour, tally, state, drive, wander)
+        return _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end)
+    return _mow_step(ground, motion, machine, plan, behaviour, tally, mover)
 
 
 # -- moves of the other phases ----------------------------------------------------------------
@@ -445,15 +360,15 @@ def edge_move(ground, motion, machine, plan, tally, state, index, t_end):
 
 
 @kernel
-def after_edge(ground, motion, plan, tally, state, drive, battery, resume_x, resume_y):
+def after_edge(ground, motion, plan, tally, state, drive, battery, resume):
     """The phase after the edge pass: ``(phase, n_path, state, drive)``.
 
     A route strategy's pass ends at the station: with a battery it drives BACK to where it left
-    its route (``resume``; the way back in ``tally.path[:n_path]``), unless it has not left it yet,
-    and otherwise MOWs on along it. Any other strategy MOWs on from where the pass ended, in a
-    random direction, as when it leaves the station."""
-    if plan.code == ROUTE and battery and (resume_x != ground.x0 or resume_y != ground.y0):
-        n_path = way_back(ground, tally, resume_x, resume_y)
+    its route (``resume``, ``(x, y)``; the way back in ``tally.path[:n_path]``), unless it has not
+    left it yet, and otherwise MOWs on along it. Any other strategy MOWs on from where the pass
+    ended, in a random direction, as when it leaves the station."""
+    if plan.code == ROUTE and battery and (resume[0] != ground.x0 or resume[1] != ground.y0):
+        n_path = way_back(ground, tally, resume[0], resume[1])
         record_event(tally, seconds(motion, state.clock), BACK)
         return BACK, n_path, state, drive
     if plan.code != ROUTE:
@@ -462,6 +377,54 @@ def after_edge(ground, motion, plan, tally, state, drive, battery, resume_x, res
         drive = leaving_station(drive, plan)
     record_event(tally, seconds(motion, state.clock), MOW)
     return MOW, 0, state, drive
+
+
+@hot
+def _start(ground, motion, machine, plan, behaviour, tally, schedule):
+    """The walk's first moments at the station: the first trace point and cut, the first heading
+    and the first phase (the edge pass when it is due, else MOW; PARKED outside the mowing window).
+
+    Returns ``(state, drive, wander, phase, closes, opens)``: the mowing window closes at ``closes``
+    [s] (``inf`` without a timer), and a parked mower leaves at ``opens`` [s]."""
+    state = State(ground.x0, ground.y0, 1.0, 0.0, 0.0)
+    record_position(motion, tally, state)
+    closes = window_end(schedule, 0.0) if schedule.on else math.inf
+    if closes >= 0.0:  # (a parked mower's blade does not turn)
+        cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0))
+    ux, uy = random_direction()
+    state = State(state.x, state.y, ux, uy, 0.0)
+    drive = Drive(1, 0, plan.code == SPIRAL, ground.x0, ground.y0, 0.0, 0, 0.0)
+    wander = start_wander(behaviour)
+    phase = EDGE if edge_due(plan, 0) else MOW
+    opens = 0.0
+    if closes < 0.0:
+        phase = PARKED
+        opens = next_opening(schedule, 0.0)
+    record_event(tally, 0.0, phase)
+    return state, drive, wander, phase, closes, opens
+
+
+@hot
+def _leave(ground, motion, plan, tally, mover, session, resume):
+    """Leaving the station charged, opening session ``session``: the edge pass when it is due, else a
+    route strategy drives BACK to where it left its route (``resume``, ``(x, y)``; the way back in
+    ``tally.path[:n_path]``) and any other strategy MOWs on in a random direction.
+    Returns ``(phase, n_path, mover)``."""
+    state, drive, wander = mover
+    t = seconds(motion, state.clock)
+    if edge_due(plan, session):
+        record_event(tally, t, EDGE)
+        return EDGE, 0, mover
+    if plan.code == ROUTE:
+        n_path = way_back(ground, tally, resume[0], resume[1])
+        record_event(tally, t, BACK)
+        return BACK, n_path, mover
+    ux, uy = random_direction()
+    state = State(state.x, state.y, ux, uy, state.clock)
+    drive = leaving_station(drive, plan)
+    wander = with_wait(wander, 0.0)  # a turn cut short by the battery is not finished later
+    record_event(tally, t, MOW)
+    return MOW, 0, Mover(state, drive, wander)
 
 
 # -- the walk -----------------------------------------------------------------------------------
@@ -474,9 +437,10 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     Parameters
     ----------
     ground, motion, machine, plan, behaviour, tally
-        The records of :mod:`lawnsim._kernels.records`; ``behaviour`` is ``None`` for today's
-        mower (every driving option at its default), and numba then compiles the walk without
-        any of the driving code.
+        The records of :mod:`lawnsim._kernels.records` (``behaviour``
+        :data:`lawnsim._kernels.records.TODAYS_DRIVING` for today's mower; ``tally.sward``
+        :data:`lawnsim._kernels.records.NO_SWARD` when no growth is recorded): one compiled walk
+        for every option.
     seed : int
         Seed of numba's MT19937 for this run.
     schedule : Schedule
@@ -500,35 +464,20 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     """
     np.random.seed(seed)
     end = motion.duration if motion.exact else float(motion.steps)
-    state = State(ground.x0, ground.y0, 1.0, 0.0, 0.0)
-    record_position(motion, tally, state)
     scheduled = schedule.on
     # a timer's runs last weeks: their clock compares with a slack relative to the run's length, above its
     # rounding (one ulp of 2.4e6 s, four weeks, is 4.7e-10 s; of 1.8e7 s, 30 weeks, 3.7e-9 s > EPS)
     slack = EPS + CLOCK_SLACK * end if scheduled else EPS
-    closes = window_end(schedule, 0.0) if scheduled else math.inf  # [s] the mowing window closes
-    if closes >= 0.0:  # (a parked mower's blade does not turn)
-        cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0))
-    ux, uy = random_direction()
-    state = State(state.x, state.y, ux, uy, 0.0)
-    drive = Drive(1, 0, plan.code == SPIRAL, ground.x0, ground.y0, 0.0, 0, 0.0)
-    wander = start_wander(behaviour) if behaviour is not None else NO_WANDER
+    state, drive, wander, phase, closes, opens = _start(ground, motion, machine, plan, behaviour, tally, schedule)
     session = 0
     edge_index = 1  # the edge pass starts at the station, its waypoint 0
-    phase = EDGE if edge_due(plan, session) else MOW
-    opens = 0.0  # [s] the next mowing window opens (PARKED)
-    if closes < 0.0:
-        phase = PARKED
-        opens = next_opening(schedule, 0.0)
-    record_event(tally, 0.0, phase)
     battery = machine.run > 0.0
     used = 0.0  # [clock] cutting since the last charge
     charge_left = 0.0
     charge_due = machine.charge  # [clock] to charge at the station after the trip home
     n_path = 0
     target = 0
-    resume_x = state.x
-    resume_y = state.y
+    resume = (state.x, state.y)  # where a route was left
     moves = 0
     status = OK
     while end - state.clock > slack:
@@ -544,8 +493,7 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
             charge_due = machine.charge * min(1.0, used / machine.run) if battery else 0.0
             used = 0.0
             if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
-                resume_x = state.x
-                resume_y = state.y
+                resume = (state.x, state.y)
             n_path = plan_home(ground, tally, state.x, state.y)
             target = 0
             phase = HOME if n_path > 0 else PARKED  # (no way home: parks where it is)
@@ -557,8 +505,8 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
                 t_end = min(t_end, closes)
             before = state.clock
             if phase == MOW:
-                status, state, drive, wander = mow(ground, motion, machine, plan, behaviour, tally, state, drive,
-                                                   wander, t_end)
+                status, mover = mow(ground, motion, machine, plan, behaviour, tally, Mover(state, drive, wander), t_end)
+                state, drive, wander = mover
                 if status != OK:
                     break
             else:
@@ -570,25 +518,19 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
                 n_path = plan_home(ground, tally, state.x, state.y)
                 if n_path > 0:
                     if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
-                        resume_x = state.x
-                        resume_y = state.y
+                        resume = (state.x, state.y)
                     phase = HOME
                     target = 0
                     record_event(tally, seconds(motion, state.clock), HOME)
             elif phase == EDGE and edge_index >= plan.edge.shape[0] and end - state.clock > slack:  # the pass is done
-                phase, n_path, state, drive = after_edge(ground, motion, plan, tally, state, drive, battery,
-                                                         resume_x, resume_y)
+                phase, n_path, state, drive = after_edge(ground, motion, plan, tally, state, drive, battery, resume)
                 target = 0
         elif phase == HOME or phase == BACK:
             state, target = follow(ground, motion, machine, tally, state, n_path, target)
-            if target >= n_path and end - state.clock > slack:
-                if phase == HOME:
-                    phase = CHARGE
-                    charge_left = charge_due
-                    record_event(tally, seconds(motion, state.clock), CHARGE)
-                else:
-                    phase = MOW
-                    record_event(tally, seconds(motion, state.clock), MOW)
+            if target >= n_path and end - state.clock > slack:  # home: charge; back: mow on
+                phase = CHARGE if phase == HOME else MOW
+                charge_left = charge_due  # (read while charging only)
+                record_event(tally, seconds(motion, state.clock), phase)
         elif phase == PARKED:  # until the next window opens; then leave as from charging
             state = State(state.x, state.y, state.ux, state.uy, min(end, opens))
             record_position(motion, tally, state)
@@ -604,22 +546,10 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
                 record_event(tally, state.clock, PARKED)
         if phase == CHARGE and charge_left <= slack and end - state.clock > slack:  # charged: leave
             session += 1
-            if edge_due(plan, session):  # the edge pass first
-                phase = EDGE
-                edge_index = 1
-                record_event(tally, seconds(motion, state.clock), EDGE)
-            elif plan.code == ROUTE:  # back to where the route was left
-                phase = BACK
-                n_path = way_back(ground, tally, resume_x, resume_y)
-                target = 0
-                record_event(tally, seconds(motion, state.clock), BACK)
-            else:  # in a random direction
-                phase = MOW
-                ux, uy = random_direction()
-                state = State(state.x, state.y, ux, uy, state.clock)
-                drive = leaving_station(drive, plan)
-                wander = with_wait(wander, 0.0)  # a turn cut short by the battery is not finished later
-                record_event(tally, seconds(motion, state.clock), MOW)
+            phase, n_path, mover = _leave(ground, motion, plan, tally, Mover(state, drive, wander), session, resume)
+            state, drive, wander = mover
+            edge_index = 1
+            target = 0
     tally.final[0] = state.x
     tally.final[1] = state.y
     if status != OK:
@@ -653,6 +583,18 @@ def count_lawn_pixels(lawn, n):
         for i in range(lawn.shape[1]):
             cells += lawn[j, i]
     return cells * n * n
+
+
+@njit(cache=True, nogil=True)
+def empty_sward():
+    """A new :data:`lawnsim._kernels.records.NO_SWARD` (a sward that records nothing), built in a kernel."""
+    none = np.empty(0, dtype=np.float64)
+    flat = np.empty((0, 0), dtype=np.float64)
+    return Sward(
+        Growth(np.empty(1, dtype=np.float64), np.empty(1, dtype=np.float64), 0.0, 0.0, 0.0), flat, flat, 0.0, flat,
+        flat, none, none, none, np.empty(0, dtype=np.int64), none, none, flat, flat,
+        np.empty((0, 0, 0), dtype=np.float64), none, np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64),
+    )
 
 
 @njit(cache=True, nogil=True, parallel=True)
@@ -692,7 +634,7 @@ def batch_walk(ground, motion, machine, plan, behaviour, seeds, checks, results)
             np.empty((path_rows, 2), dtype=np.float64),
             final[r],
             stop,
-            None,
+            empty_sward(),
         )
         status[r] = walk(ground, motion, machine, plan, behaviour, tally, seeds[r], NO_SCHEDULE)
         levels_and_checkpoints(tally.cut_times, tally.counter[N_CUT], checks, cut_at_checkpoint[r], time_at_level[r])

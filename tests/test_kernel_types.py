@@ -1,0 +1,81 @@
+"""One compiled specialization per kernel: the options are values in the records, never types.
+
+numba compiles a kernel once for every combination of its arguments' types; an option that
+changed a type (``None`` or a record, an optional array, a bool or an int) compiled the walk
+again for each combination, tens of seconds each on a newcomer's empty cache (issue 20). These
+tests run every feature through the public API and then count the specializations of every
+dispatcher in :mod:`lawnsim._kernels`.
+"""
+
+import importlib
+import pkgutil
+
+import numpy as np
+import pytest
+
+import lawnsim
+import lawnsim._kernels
+from lawnsim import Battery, grow, run_many, simulate
+from lawnsim._kernels import records
+from lawnsim._kernels.walk import empty_sward
+from lawnsim.growth import DAY_S, Schedule
+
+# seed_walk keeps its two on purpose: a single run records its trace and first cuts, a batch passes
+# None and its loop has none of that code (measured 1.5x faster, lawnsim._kernels.seed)
+TWO_BY_DESIGN = {"seed.seed_walk"}
+
+
+def dispatchers() -> dict:
+    found = {}
+    for info in pkgutil.iter_modules(lawnsim._kernels.__path__):
+        module = importlib.import_module(f"lawnsim._kernels.{info.name}")
+        for name, value in vars(module).items():
+            if hasattr(value, "signatures") and hasattr(value, "py_func") and value.__module__ == module.__name__:
+                found[f"{info.name}.{name}"] = value
+    return found
+
+
+def test_no_sward_has_the_type_of_a_growth_runs_sward():
+    import numba
+
+    assert numba.typeof(records.NO_SWARD) == numba.typeof(empty_sward())
+    assert numba.typeof(records.Tally(*([None] * 10))._replace(sward=records.NO_SWARD).sward) == numba.typeof(
+        records.NO_SWARD)
+
+
+def test_todays_driving_is_the_record_of_the_default_options(small_house):
+    from lawnsim.driving import driving_settings
+    from lawnsim.inputs import behaviour_record, check_parameters
+    from lawnsim.mower import mower_settings
+
+    params = check_parameters(small_house, 60, 0.1, 5, 0.3)
+    assert behaviour_record(small_house, params, mower_settings()) is records.TODAYS_DRIVING
+    driven = behaviour_record(small_house, params, mower_settings(
+        driving=driving_settings(bounce="reflect", curvature=0.01)))
+    import numba
+
+    assert numba.typeof(driven) == numba.typeof(records.TODAYS_DRIVING)
+
+
+@pytest.mark.slow
+def test_every_feature_compiles_each_kernel_once(simple, small_house):
+    disc = dict(dt=None, cutting_model="disc")
+    simulate(simple, 120, seed=1)
+    simulate(small_house, 600, seed=1, battery=Battery(10, 5))
+    simulate(small_house, 600, seed=1, cutting_model="disc", keep_trace=False)
+    simulate(small_house, 3600, seed=1, battery=Battery(10, 5), **disc)
+    simulate(small_house, 600, seed=1, body_radius=0.2, edge_every=1, battery=Battery(10, 5), **disc)
+    simulate(small_house, 600, seed=1, bounce="reflect", bounce_jitter=30, heading_noise=0.05, turn_speed=90, **disc)
+    simulate(small_house, 600, seed=1, bounce="turn", turn_range=(30, 90), turn_rate=0.1, slip=(0.01, 0.5, 0.5))
+    for strategy in ("spiral", "greedy", "boustrophedon"):
+        simulate(simple, 120, seed=1, strategy=strategy, cutting_model="disc")
+    simulate(simple, 120, seed=1, strategy="greedy", dt=None)
+    run_many(simple, 120, runs=2, seed=1, progress=False)
+    run_many(simple, 120, runs=2, seed=1, dt=None, progress=False)
+    run_many(simple, 120, runs=2, seed=1, dt=None, cutting_model="disc", curvature=0.01, progress=False)
+    grow(simple, DAY_S, schedule=Schedule(2), runs=1, seed=1, progress=False)
+    grow(simple, DAY_S, schedule=Schedule(2, days="mon-fri"), runs=1, seed=1, progress=False, bounce="reflect",
+         quantiles=(0.5,), frame_times_s=[DAY_S / 2])
+    many = {name: len(d.signatures) for name, d in dispatchers().items()
+            if len(d.signatures) > (2 if name in TWO_BY_DESIGN else 1)}
+    assert many == {}, [(name, dispatchers()[name].signatures) for name in many]
