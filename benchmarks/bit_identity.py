@@ -9,7 +9,8 @@ in a fresh process of each version: ``simulate`` over three maps, four strategie
 (dt 0.1 and 0.5 s) and exact motion, the point and the disc cutter, with and without a
 battery, two seeds each (a hash of the trace, its times, the first-cut map, the events and
 the final position), ``run_many`` tables (disc, checkpoints; the seed model; a battery) and a
-``compare_strategies`` table (a hash of each CSV). It prints how many fingerprints agree and
+``compare_strategies`` table (a hash of each CSV); the driving options, a body with the edge
+pass, and ``grow`` (with and without driving options). It prints how many fingerprints agree and
 names those that do not. Only the public API is used, which both versions share. A change
 meant to leave today's numbers alone must report no difference.
 """
@@ -70,6 +71,27 @@ for name, g in maps.items():
         lawnsim.run_many(g, 3600, runs=4, dt=None, seed=5, battery=Battery(10, 5), progress=False))
 out["compare_strategies/simple"] = table_digest(
     lawnsim.compare_strategies(maps["simple"], 3600, runs=4, seed=2, dt=None, progress=False))
+house = maps["small_house"]
+driving = {"reflect": dict(bounce="reflect", bounce_jitter=30, turn_speed=90),
+           "turn-slip": dict(bounce="turn", turn_range=(30, 120), turn_rate=0.05, slip=(0.02, 0.5, 0.5)),
+           "drift": dict(curvature=0.02, heading_noise=0.05)}
+for label, options in driving.items():
+    for dt in (0.1, None):
+        for strategy in ("random", "greedy"):
+            r = lawnsim.simulate(house, 2400, dt=dt, seed=3, strategy=strategy, cutting_model="disc",
+                                 battery=Battery(10, 5), **options)
+            out[f"driving/{label}/{dt}/{strategy}"] = digest(r.trace, r.trace_times, r.first_cut, r.events,
+                                                              np.array(r.final_position))
+for strategy in ("random", "boustrophedon"):
+    r = lawnsim.simulate(house, 3600, dt=None, seed=2, strategy=strategy, cutting_model="disc", n=10,
+                         body_radius=0.2, edge_every=1, battery=Battery(10, 5))
+    out[f"body+edge/{strategy}"] = digest(r.trace, r.trace_times, r.first_cut, r.events, np.array(r.final_position))
+from lawnsim.growth import DAY_S, Schedule
+for label, options in {"today": {}, "reflect": dict(bounce="reflect", heading_noise=0.05)}.items():
+    g = lawnsim.grow(house, 2 * DAY_S, schedule=Schedule(4, days="mon"), runs=2, seed=4, progress=False,
+                     quantiles=(0.5, 0.9), frame_times_s=[DAY_S], **options)
+    out[f"grow/{label}"] = table_digest(g.samples) + digest(g.mean_height_mm, g.max_height_mm, g.frames_mm,
+                                                            g.final_positions, *g.events)
 print(json.dumps(out))
 """
 
