@@ -73,8 +73,15 @@ def _sift_down(heap, pos, dist, k, size):
     pos[node] = k
 
 
-@njit(cache=True, nogil=True)
 def fill_distance_tree(free, gx, gy, tree, sx=-1, sy=-1):
+    """Dijkstra from the free cell ``(gx, gy)`` over the free cells of ``free``
+    (:func:`_fill_distance_tree`, with every argument given and every index an int: one compiled
+    specialization, whether a stop cell is given or not)."""
+    _fill_distance_tree(free, int(gx), int(gy), tree, int(sx), int(sy))
+
+
+@njit(cache=True, nogil=True)
+def _fill_distance_tree(free, gx, gy, tree, sx, sy):
     """Dijkstra from the free cell ``(gx, gy)`` over the free cells of ``free``.
 
     Parameters
