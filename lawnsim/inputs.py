@@ -312,6 +312,7 @@ def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Beh
         0.0 if d.turn_speed_deg_s is None else math.radians(d.turn_speed_deg_s),
         float(chord_length_m(d) / c),
         bool(d.drifts),
+        True,
     )
 
 

@@ -17,12 +17,13 @@ import lawnsim
 import lawnsim._kernels
 from lawnsim import Battery, grow, run_many, simulate
 from lawnsim._kernels import records
-from lawnsim._kernels.walk import empty_sward
 from lawnsim.growth import DAY_S, Schedule
 
-# seed_walk keeps its two on purpose: a single run records its trace and first cuts, a batch passes
-# None and its loop has none of that code (measured 1.5x faster, lawnsim._kernels.seed)
-TWO_BY_DESIGN = {"seed.seed_walk"}
+# two on purpose: seed_walk, a single run records its trace and first cuts, a batch passes None and
+# its loop has none of that code (measured 1.5x faster, lawnsim._kernels.seed); walk, without growth
+# (Tally.sward None) and with it (a Sward, whose 17 arrays every call would otherwise pass by value:
+# 0.79x the speed of a stepped disc walk, lawnsim._kernels.cutting.cut_disc)
+TWO_BY_DESIGN = {"seed.seed_walk", "walk.walk"}
 
 
 def dispatchers() -> dict:
@@ -33,14 +34,6 @@ def dispatchers() -> dict:
             if hasattr(value, "signatures") and hasattr(value, "py_func") and value.__module__ == module.__name__:
                 found[f"{info.name}.{name}"] = value
     return found
-
-
-def test_no_sward_has_the_type_of_a_growth_runs_sward():
-    import numba
-
-    assert numba.typeof(records.NO_SWARD) == numba.typeof(empty_sward())
-    assert numba.typeof(records.Tally(*([None] * 10))._replace(sward=records.NO_SWARD).sward) == numba.typeof(
-        records.NO_SWARD)
 
 
 def test_todays_driving_is_the_record_of_the_default_options(small_house):
@@ -76,6 +69,15 @@ def test_every_feature_compiles_each_kernel_once(simple, small_house):
     grow(simple, DAY_S, schedule=Schedule(2), runs=1, seed=1, progress=False)
     grow(simple, DAY_S, schedule=Schedule(2, days="mon-fri"), runs=1, seed=1, progress=False, bounce="reflect",
          quantiles=(0.5,), frame_times_s=[DAY_S / 2])
-    many = {name: len(d.signatures) for name, d in dispatchers().items()
-            if len(d.signatures) > (2 if name in TWO_BY_DESIGN else 1)}
-    assert many == {}, [(name, dispatchers()[name].signatures) for name in many]
+    many = {name: d.signatures for name, d in dispatchers().items()
+            if len({erased(signature) for signature in d.signatures}) > (2 if name in TWO_BY_DESIGN else 1)}
+    assert many == {}, many
+
+
+def erased(signature) -> tuple:
+    """A signature with what is not an option erased: a literal constant's type (``edge_due(plan, 0)``
+    compiles for ``Literal[int](0)`` beside ``int64``) and the tally's (a kernel of the walk without
+    growth and of the growth run's: ``Tally.sward`` ``None`` or a ``Sward``)."""
+    from numba.core import types
+
+    return tuple("Tally" if str(t).startswith("Tally(") else types.unliteral(t) for t in signature)

@@ -24,9 +24,12 @@ from __future__ import annotations
 import math
 from collections import namedtuple
 
+from numba.core import types
+from numba.extending import overload
+
 from . import hot, kernel
 from .grid import entered_square
-from .growth import base_height, flush_samples, record_cut, recording, take_sample
+from .growth import base_height, flush_samples, record_cut, take_sample
 from .records import N_CUT
 
 INF = math.inf
@@ -308,20 +311,38 @@ def cut_capsule_passes(lawn, n, tally, seg, r):
             return
 
 
-@kernel
 def cut_disc(lawn, n, tally, seg, r, exact_times):
-    """The disc cutter's cuts of one straight move: first cuts (:func:`cut_capsule`), or in a growth
-    run (:func:`lawnsim._kernels.growth.recording`; growth runs move exactly) every pass
-    (:func:`cut_capsule_passes`).
+    """The disc cutter's cuts of one straight move (called from compiled kernels; a call per move).
 
-    Not inlined: a call costs a move of the disc little (the point cutter's moves, one a step,
-    do not come here), and an inlined overload of it (``inline="always"``) was once miscompiled
-    by numba 0.68 (trace points of the edge pass went unwritten).
+    Which recorder runs is decided when the calling kernel is compiled, from the type of
+    ``tally.sward``: ``None`` (no growth recorded) gives :func:`cut_capsule` (first cuts), a
+    :data:`lawnsim._kernels.records.Sward` :func:`cut_capsule_passes` (every pass; growth runs
+    move exactly). So a walk that records no growth compiles none of the growth code and passes
+    no sward to its calls (a ``Sward`` of empty arrays instead, one type for both, measured 0.79x
+    the speed of a stepped disc walk: every call passes a record by value, and its 17 arrays
+    too), and a growth run compiles a walk of its own: the one option that is still a type. Called as
+    Python (``NUMBA_DISABLE_JIT=1``) it makes the same choice at run time.
     """
-    if recording(tally.sward):
+    if tally.sward is None:
+        return cut_capsule(lawn, n, tally, seg, r, exact_times)
+    return cut_capsule_passes(lawn, n, tally, seg, r)
+
+
+@overload(cut_disc)
+def _cut_disc(lawn, n, tally, seg, r, exact_times):
+    # Not inlined: an inlined overload (inline="always") was miscompiled by numba 0.68 (trace points
+    # of the edge pass went unwritten) and warned of a variable out of scope. The call costs a move
+    # of the disc little; the point cutter's moves, one a step, do not go through here.
+    if isinstance(tally.types[tally.fields.index("sward")], types.NoneType):
+        def first(lawn, n, tally, seg, r, exact_times):
+            cut_capsule(lawn, n, tally, seg, r, exact_times)
+
+        return first
+
+    def every(lawn, n, tally, seg, r, exact_times):
         cut_capsule_passes(lawn, n, tally, seg, r)
-    else:
-        cut_capsule(lawn, n, tally, seg, r, exact_times)
+
+    return every
 
 
 @hot

@@ -41,7 +41,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from . import kernel
+from . import hot, kernel
 from .cutting import cut_disc, cut_path_pixels
 from .grid import heading_is_free, point_is_free, ray_to_wall, square_is_free
 from .records import REFLECT
@@ -304,11 +304,12 @@ def speed_factor(behaviour, wander):
     return behaviour.slip_factor if wander.slip_left > 0.0 else 1.0
 
 
-@kernel
+@hot
 def cut_move_at(ground, motion, machine, tally, seg, speed):
     """:func:`lawnsim._kernels.cutting.cut_move` of an exact move at ``speed`` [cells/s] (a slip
     episode's, not ``motion.v``): the disc times its cuts from ``seg``'s times (:func:`cut_disc`,
-    which in a growth run records every pass), the point cutter from the speed."""
+    which in a growth run records every pass), the point cutter from the speed. Inlined, as
+    :func:`lawnsim._kernels.cutting.cut_move` is: every exact move of the walk calls it."""
     if machine.radius > 0.0:
         cut_disc(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
     else:

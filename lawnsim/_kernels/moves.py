@@ -139,7 +139,7 @@ def greedy_heading(ground, motion, machine, plan, behaviour, tally, state, step)
     return found > 0, best_ux, best_uy
 
 
-@kernel
+@hot
 def new_heading(ground, motion, machine, plan, behaviour, tally, state, drive, step):
     """The strategy's new heading at an obstacle: ``(found, state, drive)``.
 

@@ -59,8 +59,9 @@ Behaviour
     episodes; ``turn_speed`` [rad/s], 0 for turning on the spot in no time; ``chord``
     [cells], the longest straight piece of an exact curved path (``inf`` when the heading
     does not drift); ``drifts``: whether any of the random turns, curvature, heading noise
-    or slip is on. Today's mower (every option at its default) passes :data:`TODAYS_DRIVING`,
-    the neutral values (uniform bounces, nothing drifts, instant turns), with which the
+    or slip is on; ``active``: whether any option is not at its default (False: a stepped
+    walk takes today's lean step, :func:`lawnsim._kernels.walk.mow`). Today's mower (every
+    option at its default) passes :data:`TODAYS_DRIVING`, the neutral values (uniform bounces, nothing drifts, instant turns), with which the
     moves draw exactly today's random numbers: today's moves, bit for bit. Every field has
     one type whatever the options, so the walk is compiled once for all of them.
 Tally
@@ -72,9 +73,10 @@ Tally
     phase; ``trace`` float64 (T, 2) [cells] and ``trace_t`` (T,) [s] (empty: no trace);
     ``path`` float64 (P, 2): scratch for the way home; ``final`` float64 (2,): the last
     position; ``stop`` uint8 (1,): set to 1 from another thread to interrupt the run;
-    ``sward`` the grass-growth recorder (:data:`Sward`); :data:`NO_SWARD` (the default), a
-    ``Sward`` of empty arrays, records first cuts only. It has the type of a growth run's
-    ``Sward``, so that one compiled walk serves both (:func:`recording`).
+    ``sward`` the grass-growth recorder (:data:`Sward`), or ``None`` (:data:`NO_SWARD`, the
+    default) to record first cuts only: the one option that is a type, so that a walk without
+    growth compiles none of the growth code and passes no sward by value to every call
+    (:func:`lawnsim._kernels.cutting.cut_disc`); a growth run compiles a walk of its own.
 Schedule
     The mowing timer (:mod:`lawnsim._kernels.schedule`): ``on`` (False: the mower mows
     whenever the run has time, as without a timer); ``start`` [s after midnight] and
@@ -99,19 +101,18 @@ Sward
     outputs ``mean`` (S,), ``top`` (S,) [mm], ``above`` (S, K) (the fraction of the lawn
     taller than each threshold), ``quant`` (S, Q) [mm]; ``scratch`` float64 (lawn
     pixels,) and ``bins`` int64 (B,), room for the quantiles' selection; ``next`` int64
-    (1,), the samples taken so far. A ``Sward`` whose ``last`` is empty (:data:`NO_SWARD`)
-    records nothing.
+    (1,), the samples taken so far.
 
 One type per record
 -------------------
 numba compiles a kernel once for each combination of its arguments' *types*, and a
 record's type is that of each of its fields. So the options are values, never types:
-no field is ``None`` in one run and an array in another, a length of an array is its
+no field is ``None`` in one run and an array in another (but ``Tally.sward``), a length of an array is its
 shape (not a tuple of another length), a flag is a ``bool`` and a count an ``int64``
 whatever the option, and a float field is a float even when an option sets it to a
 whole number. The wrappers (:mod:`lawnsim.inputs`, :mod:`lawnsim.growth`) build them so;
 ``tests/test_kernel_types.py`` checks that the runs of every feature compile each kernel
-once.
+once (the walk twice: with and without growth).
 """
 
 from __future__ import annotations
@@ -139,7 +140,7 @@ Plan = namedtuple(
 Behaviour = namedtuple(
     "Behaviour",
     ["bounce", "jitter", "turn_lo", "turn_hi", "turn_rate", "curvature", "heading_noise", "slip_rate", "slip_length",
-     "slip_factor", "turn_speed", "chord", "drifts"],
+     "slip_factor", "turn_speed", "chord", "drifts", "active"],
 )
 Schedule = namedtuple("Schedule", ["on", "start", "length", "days"])
 Growth = namedtuple("Growth", ["rate", "rise", "h_cut", "h_max", "h_start"])
@@ -151,15 +152,7 @@ Sward = namedtuple(
 NO_SCHEDULE = Schedule(False, 0.0, 0.0, 0)
 
 
-def _empty(*shape, dtype=np.float64):
-    return np.empty(shape, dtype=dtype)
-
-
-NO_SWARD = Sward(  # Tally.sward of a run that records no growth: the types of a growth run's, no room
-    Growth(_empty(1), _empty(1), 0.0, 0.0, 0.0), _empty(0, 0), _empty(0, 0), 0.0, _empty(0, 0), _empty(0, 0),
-    _empty(0), _empty(0), _empty(0), _empty(0, dtype=np.int64), _empty(0), _empty(0), _empty(0, 0), _empty(0, 0),
-    _empty(0, 0, 0), _empty(0), _empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64),
-)
+NO_SWARD = None  # Tally.sward of a run that records no growth (lawnsim._kernels.cutting.cut_disc)
 Tally = namedtuple(
     "Tally", ["cut_map", "first_cut", "cut_times", "counter", "events", "trace", "trace_t", "path", "final", "stop",
               "sward"],
@@ -200,7 +193,7 @@ REFLECT = 1  # specular reflection off the wall met, plus a uniform jitter
 TURN = 2  # a turn by an angle drawn from a range, left or right
 BOUNCE_CODES = {"uniform": UNIFORM, "reflect": REFLECT, "turn": TURN}
 
-TODAYS_DRIVING = Behaviour(UNIFORM, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, np.inf, False)
+TODAYS_DRIVING = Behaviour(UNIFORM, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, np.inf, False, False)
 """The driving options all at their defaults (``lawnsim.driving.Driving()``): today's mower."""
 
 # Slots of Tally.counter.

@@ -45,7 +45,7 @@ from .moves import (
 from .paths import advance, plan_home, way_back
 from .records import (
     BACK, CHARGE, EDGE, EVENTS_FULL, HOME, INTERRUPTED, MOW, N_CUT, N_EVENTS, N_TRACE, OK, PARKED, ROUTE, SPIRAL,
-    TOO_MANY_MOVES, TRACE_FULL, TRAPPED, NO_SCHEDULE, Growth, Sward, Tally,
+    TOO_MANY_MOVES, TRACE_FULL, TRAPPED, NO_SCHEDULE, Tally,
 )
 from .schedule import next_opening, window_end
 
@@ -101,6 +101,64 @@ def seconds(motion, clock):
 
 
 # -- moves of the MOW phase (the driving options: lawnsim._kernels.driving) ---------------------
+
+
+@hot
+def _plain_step(ground, motion, machine, plan, behaviour, tally, state, drive):
+    """One step of today's mower (every driving option at its default): :func:`_mow_step` without
+    what the options add to every step (a stand-still test, the slip's speed, the drift), which cost
+    a stepped point walk about 20% of its speed. Returns ``(status, state, drive)``."""
+    step = motion.v * motion.dt
+    x0 = state.x
+    y0 = state.y
+    x = x0
+    y = y0
+    ux = state.ux
+    uy = state.uy
+    moved = False
+    if plan.code == ROUTE:
+        x, y, index, _ = advance(plan.route, plan.route.shape[0], drive.route_index, x, y, step, True)
+        drive = with_route_index(drive, index)
+        moved = True
+    elif drive.spiralling:
+        moved, x, y, theta = spiral_step(ground, plan, state, drive, step)
+        if moved:
+            drive = Drive(drive.route_index, drive.redraws, True, drive.cx, drive.cy, theta, drive.bounces_left,
+                          drive.clear)
+        else:  # the spiral is blocked: bounce off in a random direction for a while
+            ux, uy = random_direction()
+            drive = Drive(drive.route_index, drive.redraws, False, drive.cx, drive.cy, drive.theta,
+                          plan.spiral_bounces, 0.0)
+    if not moved:
+        bounces_left = drive.bounces_left
+        clear = drive.clear
+        cx = x + step * ux
+        cy = y + step * uy
+        if not point_is_free(ground.free, cx, cy)[0]:
+            found, turned, drive = new_heading(ground, motion, machine, plan, behaviour, tally,
+                                               State(x, y, ux, uy, state.clock), drive, step)
+            if not found:
+                return TRAPPED, state, drive
+            ux = turned.ux
+            uy = turned.uy
+            cx = x + step * ux
+            cy = y + step * uy
+            bounces_left -= 1
+            clear = 0.0
+        x = cx
+        y = cy
+        clear += step
+        if plan.code == SPIRAL and bounces_left <= 0 and clear >= plan.spiral_clearance:
+            drive = Drive(drive.route_index, drive.redraws, True, x, y, 0.0, bounces_left, clear)  # a new spiral here
+        else:
+            drive = Drive(drive.route_index, drive.redraws, drive.spiralling, drive.cx, drive.cy, drive.theta,
+                          bounces_left, clear)
+    clock = state.clock + 1.0
+    t = clock * motion.dt
+    cut_move(ground, motion, machine, tally, Segment(x0, y0, x, y, t - motion.dt, t))
+    state = State(x, y, ux, uy, clock)
+    record_position(motion, tally, state)
+    return OK, state, drive
 
 
 @hot
@@ -286,9 +344,12 @@ def _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end):
 @hot
 def mow(ground, motion, machine, plan, behaviour, tally, mover, t_end):
     """One move of the MOW phase: a step (:func:`_mow_step`), or a straight move ending by ``t_end``
-    [clock] (:func:`_mow_exact`). Returns ``(status, mover)``."""
+    [clock] (:func:`_mow_exact`); today's mower steps by :func:`_plain_step`. Returns ``(status, mover)``."""
     if motion.exact:
         return _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end)
+    if not behaviour.active:  # today's mower: the lean step (the same moves, bit for bit)
+        status, state, drive = _plain_step(ground, motion, machine, plan, behaviour, tally, mover.state, mover.drive)
+        return status, Mover(state, drive, mover.wander)
     return _mow_step(ground, motion, machine, plan, behaviour, tally, mover)
 
 
@@ -439,8 +500,8 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     ground, motion, machine, plan, behaviour, tally
         The records of :mod:`lawnsim._kernels.records` (``behaviour``
         :data:`lawnsim._kernels.records.TODAYS_DRIVING` for today's mower; ``tally.sward``
-        :data:`lawnsim._kernels.records.NO_SWARD` when no growth is recorded): one compiled walk
-        for every option.
+        ``None`` when no growth is recorded): one compiled walk for every option, and one more
+        for growth runs.
     seed : int
         Seed of numba's MT19937 for this run.
     schedule : Schedule
@@ -585,18 +646,6 @@ def count_lawn_pixels(lawn, n):
     return cells * n * n
 
 
-@njit(cache=True, nogil=True)
-def empty_sward():
-    """A new :data:`lawnsim._kernels.records.NO_SWARD` (a sward that records nothing), built in a kernel."""
-    none = np.empty(0, dtype=np.float64)
-    flat = np.empty((0, 0), dtype=np.float64)
-    return Sward(
-        Growth(np.empty(1, dtype=np.float64), np.empty(1, dtype=np.float64), 0.0, 0.0, 0.0), flat, flat, 0.0, flat,
-        flat, none, none, none, np.empty(0, dtype=np.int64), none, none, flat, flat,
-        np.empty((0, 0, 0), dtype=np.float64), none, np.empty(0, dtype=np.int64), np.zeros(1, dtype=np.int64),
-    )
-
-
 @njit(cache=True, nogil=True, parallel=True)
 def batch_walk(ground, motion, machine, plan, behaviour, seeds, checks, results):
     """Independent runs of :func:`walk`, in parallel over runs.
@@ -634,7 +683,7 @@ def batch_walk(ground, motion, machine, plan, behaviour, seeds, checks, results)
             np.empty((path_rows, 2), dtype=np.float64),
             final[r],
             stop,
-            empty_sward(),
+            None,
         )
         status[r] = walk(ground, motion, machine, plan, behaviour, tally, seeds[r], NO_SCHEDULE)
         levels_and_checkpoints(tally.cut_times, tally.counter[N_CUT], checks, cut_at_checkpoint[r], time_at_level[r])
