@@ -89,6 +89,7 @@ def main() -> None:
     parser.add_argument("--before", required=True, help="git ref of the earlier version")
     parser.add_argument("--repeats", type=int, default=3, help="processes per workload and version (best kept)")
     parser.add_argument("--only", help="run only the workloads whose label contains this text")
+    parser.add_argument("--no-compile", action="store_true", help="skip the compile times from an empty cache")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as scratch:
         before = Path(scratch) / "before"
@@ -112,7 +113,7 @@ def main() -> None:
                 print(f"| {label} | {best['before']:.3f} | {best['after']:.3f} | {best['before'] / best['after']:.2f} |",
                       flush=True)
             code = COMPILE.format(map=str(ROOT / "maps" / "small_house.csv"))
-            for version, package in versions.items():
+            for version, package in ({} if args.no_compile else versions).items():
                 with tempfile.TemporaryDirectory() as cache:
                     cold = run(package, code, cache)
                 print(f"# {version}: compiling from an empty cache: seed model {cold['seed_model_s']:.2f} s, "
