@@ -10,7 +10,6 @@ dispatcher in :mod:`lawnsim._kernels`.
 import importlib
 import pkgutil
 
-import numpy as np
 import pytest
 
 import lawnsim
