@@ -317,8 +317,10 @@ def cut_disc(lawn, n, tally, seg, r, exact_times):
     Which recorder runs is decided when the calling kernel is compiled, from the type of
     ``tally.sward``: ``None`` (no growth recorded) gives :func:`cut_capsule` (first cuts), a
     :data:`lawnsim._kernels.records.Sward` :func:`cut_capsule_passes` (every pass; growth runs
-    move exactly). So a walk that records no growth compiles none of the growth code (which
-    would double its compile time), and a growth run compiles a walk of its own. Called as
+    move exactly). So a walk that records no growth compiles none of the growth code and passes
+    no sward to its calls (a ``Sward`` of empty arrays instead, one type for both, measured 0.79x
+    the speed of a stepped disc walk: every call passes a record by value, and its 17 arrays
+    too), and a growth run compiles a walk of its own: the one option that is still a type. Called as
     Python (``NUMBA_DISABLE_JIT=1``) it makes the same choice at run time.
     """
     if tally.sward is None:
