@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from lawnsim import GroundMap
@@ -109,6 +109,7 @@ def test_capsule_matches_brute_force(a, b, r, n):
 
 @settings(max_examples=150, deadline=None)
 @given(a=st.tuples(st.floats(0.01, 3.99), st.floats(0.01, 3.99)), angle=st.floats(0, 2 * math.pi), n=st.integers(1, 9))
+@example(a=(1.0, 1.0), angle=2 * math.pi, n=1)  # along a pixel edge, within rounding
 def test_segment_pixels_are_the_pixels_the_path_crosses(a, angle, n):
     """Compare with dense sampling of the segment (a ray from a to the first wall)."""
     ground = GroundMap.from_text(["LLLL", "LLLL", "LLLL", "SLLL"])
@@ -122,10 +123,19 @@ def test_segment_pixels_are_the_pixels_the_path_crosses(a, angle, n):
     cut_map, times, counter = tally.cut_map, tally.cut_times, tally.counter
     assert uncut == cut_map.sum()
     s = np.linspace(0, length, 20001)[1:-1]  # the open segment
+    px, py = (a[0] + s * ux) * n, (a[1] + s * uy) * n
+    # a sample within rounding of a pixel edge may land on either side: the kernel decides it exactly
+    # (at angle 2 pi from (1, 1) the path runs 2e-16 below y = 1, and the samples round onto it)
+    clear = (np.abs(px - np.round(px)) > 1e-9) & (np.abs(py - np.round(py)) > 1e-9)
     sampled = np.zeros_like(cut_map)
-    sampled[np.floor((a[1] + s * uy) * n).astype(int), np.floor((a[0] + s * ux) * n).astype(int)] = True
+    sampled[np.floor(py[clear]).astype(int), np.floor(px[clear]).astype(int)] = True
     assert not (sampled & ~cut_map).any()  # every pixel the samples touch is cut
-    assert cut_map.sum() <= sampled.sum() + 2  # and little more (pixels only clipped at a corner)
+    either_side = np.zeros_like(cut_map)
+    for dx, dy in ((-1e-9, -1e-9), (-1e-9, 1e-9), (1e-9, -1e-9), (1e-9, 1e-9)):
+        rows, cols = np.floor(py + dy).astype(int), np.floor(px + dx).astype(int)
+        inside = (rows >= 0) & (rows < cut_map.shape[0]) & (cols >= 0) & (cols < cut_map.shape[1])
+        either_side[rows[inside], cols[inside]] = True
+    assert cut_map.sum() <= either_side.sum() + 2  # and little more (pixels only clipped at a corner)
     assert np.all(np.diff(times[: counter[0]]) >= 0)
 
 
