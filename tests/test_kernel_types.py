@@ -80,3 +80,16 @@ def erased(signature) -> tuple:
     from numba.core import types
 
     return tuple("Tally" if str(t).startswith("Tally(") else types.unliteral(t) for t in signature)
+
+
+def test_the_distance_tree_is_one_specialization_for_writable_and_read_only_maps():
+    import numpy as np
+
+    from lawnsim._kernels.space import _fill_distance_tree
+    from lawnsim.planning import distance_tree
+
+    writable = np.ones((3, 4), dtype=bool)
+    read_only = writable.copy()
+    read_only.flags.writeable = False
+    assert (distance_tree(writable, (1, 1)) == distance_tree(read_only, (1, 1))).all()
+    assert {signature[0].mutable for signature in _fill_distance_tree.signatures} == {False}

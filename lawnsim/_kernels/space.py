@@ -75,8 +75,11 @@ def _sift_down(heap, pos, dist, k, size):
 
 def fill_distance_tree(free, gx, gy, tree, sx=-1, sy=-1):
     """Dijkstra from the free cell ``(gx, gy)`` over the free cells of ``free``
-    (:func:`_fill_distance_tree`, with every argument given and every index an int: one compiled
-    specialization, whether a stop cell is given or not)."""
+    (:func:`_fill_distance_tree`, with every argument given, every index an int and ``free`` a
+    read-only C array: one compiled specialization, whether a stop cell is given or not and whether
+    the caller's map is writable or not, as numba types the two apart)."""
+    free = np.ascontiguousarray(free, dtype=np.bool_).view()
+    free.flags.writeable = False
     _fill_distance_tree(free, int(gx), int(gy), tree, int(sx), int(sy))
 
 
