@@ -79,6 +79,7 @@ import warnings  # noqa: E402
 from pathlib import Path  # noqa: E402
 from typing import NamedTuple  # noqa: E402
 
+from .options import MOWER_OPTIONS  # noqa: E402  (the standard library's only, as units)
 from .units import WITH_UNIT, DurationError, parse_duration  # noqa: E402
 from .units import shown as _shown  # noqa: E402
 
@@ -301,9 +302,7 @@ def _add_mower_option(cmd) -> None:
 
 
 # the CLI's options a preset sets (their dests are the library's names; --dt/--exact give dt)
-_PRESET_DESTS = ("n", "v", "cutting_model", "cutting_width", "battery", "body_radius", "edge_every",
-                 "bounce", "bounce_jitter", "turn_range", "turn_rate", "curvature", "heading_noise", "slip",
-                 "turn_speed")  # = (n, v, cutting_model, cutting_width, battery, *lawnsim.options.MOWER_OPTIONS)
+_PRESET_DESTS = ("n", "v", "cutting_model", "cutting_width", "battery", *MOWER_OPTIONS)
 
 
 def _apply_mower(parser, argv: list[str], args) -> None:

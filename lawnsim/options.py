@@ -31,9 +31,10 @@ import functools
 import inspect
 import math
 import numbers
-import re
 from dataclasses import dataclass
 from typing import Any, Callable
+
+from .units import WITH_UNIT
 
 __all__ = [
     "DRIVING_OPTIONS", "MOWER_OPTIONS", "OPTIONS", "OPTION_COLUMNS", "Option", "OptionError", "OptionTypeError",
@@ -49,8 +50,7 @@ MAX_HEADING_NOISE = 10.0  # [rad/sqrt(m)] a heading fully random within centimet
 MAX_RATE = 100.0  # [1/m] a random turn or a slip episode every centimetre
 
 
-UNIT_NAMES = {"m": "metres", "deg": "degrees", "1/m": "per metre", "deg/s": "degrees a second"}
-_WITH_UNIT = re.compile(r"^\s*[-+]?(\d[\d_]*\.?\d*|\.\d+)(e[-+]?\d+)?\s*([a-z/%]+)\s*$", re.IGNORECASE)
+_UNIT_WORDS = {"m": "metres", "deg": "degrees", "1/m": "per metre", "deg/s": "degrees a second"}  # the options' units
 
 
 class OptionError(ValueError):
@@ -68,11 +68,9 @@ def shown(value) -> str:
         return f"{value:.0f}"
     if isinstance(value, float):
         return repr(value)
-    try:
-        text = repr(value)
-    except ValueError:  # an int too long to print (sys.get_int_max_str_digits)
-        return "an integer of more than 4300 digits"
-    return text if len(text) <= 40 else f"{text[:12]}...{text[-6:]} ({len(text)} characters)"
+    from .seeds import short_repr  # here: it imports NumPy, and the CLI imports this module first thing
+
+    return short_repr(value)
 
 
 def _bound(value: float) -> str:
@@ -199,8 +197,8 @@ class Option:
                 number = int(text) if self.values.whole else float(text)
             except ValueError:  # the CLI's words for text that is no number
                 hint = ""
-                if self.unit in UNIT_NAMES and _WITH_UNIT.match(text):
-                    hint = f" (give the number alone: the unit is {UNIT_NAMES[self.unit]})"
+                if self.unit in _UNIT_WORDS and WITH_UNIT.match(text):
+                    hint = f" (give the number alone: the unit is {_UNIT_WORDS[self.unit]})"
                 raise OptionError(f"not a {'whole ' if self.values.whole else ''}number: {shown(text)}{hint}") from None
             if not math.isfinite(number):
                 raise OptionError(f"must be finite, got {shown(text)}")
