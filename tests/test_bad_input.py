@@ -244,17 +244,19 @@ def test_interrupt_while_plotting_leaves_the_old_plots(capsys, paths, monkeypatc
 
     out_dir = paths["tmp"] / "figs"
     out_dir.mkdir()
-    (out_dir / "map.png").write_bytes(b"old map")
-    (out_dir / "trace.png").write_bytes(b"old trace")
+    seed = lawnsim.run_seeds(1, 1)[1][0]  # the plotted run's own seed
+    map_png, trace_png = f"simple-random-seed{seed}-map.png", f"simple-random-seed{seed}-trace.png"
+    (out_dir / map_png).write_bytes(b"old map")
+    (out_dir / trace_png).write_bytes(b"old trace")
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
     monkeypatch.setattr(lawnsim.plotting, "plot_coverage", interrupted)  # the last of the three
-    status, out, err = run_cli(capsys, ["simulate", paths["simple"], "--minutes", "1", "--plot", out_dir])
+    status, out, err = run_cli(capsys, ["simulate", paths["simple"], "--minutes", "1", "--seed", "1", "--plot", out_dir])
     assert status == 130 and err == "lawnsim: interrupted\n" and out == ""
-    assert sorted(p.name for p in out_dir.iterdir()) == ["map.png", "trace.png"]  # no temporary folder either
-    assert (out_dir / "map.png").read_bytes() == b"old map" and (out_dir / "trace.png").read_bytes() == b"old trace"
+    assert sorted(p.name for p in out_dir.iterdir()) == [map_png, trace_png]  # no temporary folder either
+    assert (out_dir / map_png).read_bytes() == b"old map" and (out_dir / trace_png).read_bytes() == b"old trace"
 
 
 def test_bad_plot_dir_is_not_created_by_a_failed_run(capsys, paths):

@@ -1,6 +1,7 @@
 """The ``lawnsim`` command: happy paths, and one clear line with exit status 2 for bad input."""
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -50,14 +51,29 @@ def test_same_seed_same_output(capsys, maps_dir):
     assert run(capsys, *args)[1] == run(capsys, *args)[1]
 
 
-def test_plot_writes_three_pngs(capsys, maps_dir, tmp_path):
+def test_plot_writes_three_pngs_named_by_map_strategy_and_run_seed(capsys, maps_dir, tmp_path):
     out_dir = tmp_path / "figs"
-    status, out, err = run(capsys, "simulate", maps_dir / "simple.csv", "--minutes", 15, "--seed", 1, "--plot", out_dir)
+    status, out, err = run(capsys, "simulate", maps_dir / "simple.csv", "--minutes", 15, "--seed", 1, "--plot", out_dir,
+                           "--json")
     assert status == 0, err
+    seed = json.loads(out)["seeds"][-1]  # the plotted run's own seed
     names = sorted(p.name for p in out_dir.iterdir())
-    assert names == ["coverage.png", "map.png", "trace.png"]  # no temporary files left behind
+    assert names == [f"simple-random-seed{seed}-{kind}.png" for kind in ("coverage", "map", "trace")]  # no temporary files
     for name in names:
         assert (out_dir / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_plots_of_two_commands_in_one_folder_keep_each_other(capsys, maps_dir, tmp_path):
+    """Issue 21 item 9: each README command writing into out/ overwrote the last one's figures."""
+    out_dir = tmp_path / "out"
+    argv = ["simulate", maps_dir / "simple.csv", "--minutes", 1, "--plot", out_dir]
+    assert run(capsys, *argv, "--seed", 1)[0] == 0
+    assert run(capsys, *argv, "--seed", 2)[0] == 0
+    assert run(capsys, *argv, "--seed", 1, "--strategy", "spiral")[0] == 0
+    assert run(capsys, "map", maps_dir / "simple.csv", "--plot", out_dir)[0] == 0
+    names = sorted(p.name for p in out_dir.iterdir())
+    assert len(names) == 3 * 3 + 1 and "simple-map.png" in names
+    assert len({name.rsplit("-", 1)[0] for name in names if name != "simple-map.png"}) == 3
 
 
 def _bad(tmp_path):
@@ -103,11 +119,11 @@ def test_bad_input_is_one_line_and_status_2(capsys, maps_dir, tmp_path, argv, me
 def test_bad_map_writes_no_plots(capsys, tmp_path):
     out_dir = tmp_path / "figs"
     out_dir.mkdir()
-    (out_dir / "map.png").write_bytes(b"precious")
+    (out_dir / "bad-map.png").write_bytes(b"precious")
     status, _, err = run(capsys, "simulate", _bad(tmp_path), "--plot", out_dir)
     assert status == 2 and "unknown symbol" in err
-    assert [p.name for p in out_dir.iterdir()] == ["map.png"]
-    assert (out_dir / "map.png").read_bytes() == b"precious"
+    assert [p.name for p in out_dir.iterdir()] == ["bad-map.png"]
+    assert (out_dir / "bad-map.png").read_bytes() == b"precious"
 
 
 def test_console_script_has_no_traceback(tmp_path):
@@ -171,8 +187,7 @@ def test_bad_mower_options(capsys, maps_dir, argv, message):
 
 @pytest.mark.parametrize("command", ["simulate", "compare", "grow", "map"])
 def test_every_command_that_reads_a_map_names_the_formats_and_takes_cell(capsys, command):
-    with pytest.raises(SystemExit):
-        main([command, "--help"])
+    assert main([command, "--help"]) == 0  # help is printed, not an error
     text = " ".join(capsys.readouterr().out.split())
     assert ".csv squares" in text and ".toml garden outlines" in text and ".png picture" in text
     assert "--cell M" in text
@@ -195,3 +210,52 @@ def test_cell_reads_the_map_at_that_cell_size(capsys, maps_dir):
 def test_the_time_line_shows_the_duration_in_the_unit_given(capsys, maps_dir, argv, shown):
     assert main(["simulate", str(maps_dir / "simple.csv"), *argv, "--seed", "1"]) == 0
     assert shown in capsys.readouterr().out
+
+
+COMMANDS = ["simulate", "compare", "grow", "map", "sweep", "report", "strategies", "warmup"]
+
+
+def test_every_command_has_a_description_and_every_option_a_help():
+    import click
+
+    from lawnsim.cli import build_parser
+
+    commands = build_parser().commands
+    assert sorted(commands) == sorted(COMMANDS)
+    for name, command in commands.items():
+        assert len(command.help.split()) >= 12, name
+        for param in command.params:
+            if isinstance(param, click.Option):
+                assert param.help and len(param.help.split()) >= 3, (name, param.name)
+
+
+def test_the_main_help_lists_every_command_with_a_line(capsys):
+    assert main(["--help"]) == 0
+    out = capsys.readouterr().out
+    for command in COMMANDS:
+        assert re.search(rf"^  {command} +\S", out, re.MULTILINE), out
+
+
+@pytest.mark.parametrize(("flag", "unit"), [("--hours", "[h]"), ("--dt", "[s]"), ("--v", "[m/s]"), ("--cell", "[m]"),
+                                            ("--body-radius", "[m]"), ("--cutting-width", "[m]")])
+def test_simulate_help_gives_units(capsys, flag, unit):
+    assert main(["simulate", "--help"]) == 0
+    text = " ".join(capsys.readouterr().out.split())
+    assert re.search(re.escape(flag) + r" \S+ [^-]*" + re.escape(unit), text), (flag, unit)
+
+
+def test_compare_help_explains_every_column(capsys):
+    assert main(["compare", "--help"]) == 0
+    out = capsys.readouterr().out
+    for column in ("runs", "t90_h", "t99_h", "reached", "bound_h", "efficiency", "overlap"):
+        assert re.search(rf"^ +{column} +\S", out, re.MULTILINE), column
+
+
+def test_abbreviations_and_negative_values_as_argparse_had_them(capsys, maps_dir):
+    simple = str(maps_dir / "simple.csv")
+    assert main(["simulate", simple, "--minu", "1", "--seed", "1", "--json"]) == 0  # --minutes
+    assert json.loads(capsys.readouterr().out)["duration_s"] == 60
+    assert main(["simulate", simple, "--curvature", "-0.5", "--minutes", "1", "--seed", "1", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["driving"]["curvature_per_m"] == -0.5
+    assert main(["simulate", simple, "--c", "1"]) == 2  # --cell, --checkpoints, --curvature, --cutting-...
+    assert capsys.readouterr().err.startswith("lawnsim: error: ambiguous option: --c could match --cell, --checkpoints")

@@ -473,8 +473,8 @@ def test_map_command_on_the_real_garden(capsys, maps_dir, tmp_path):
     assert lines[2] == f"lawn      {ground.lawn_area:.2f} m² ({ground.lawn_cells} cells)"
     assert lines[3] == "start     (17.5, 0.8) m, in cell (350, 16)"
     assert lines[4] == "regions   1 connected lawn region (4-connected): the start reaches all the lawn"
-    assert lines[5] == f"wrote     {tmp_path / 'fig' / 'map.png'}"
-    assert [p.name for p in (tmp_path / "fig").iterdir()] == ["map.png"]
+    assert lines[5] == f"wrote     {tmp_path / 'fig' / 'real_garden-map.png'}"
+    assert [p.name for p in (tmp_path / "fig").iterdir()] == ["real_garden-map.png"]
 
 
 def test_map_command_warns_about_unreachable_lawn(capsys, maps_dir):
@@ -517,12 +517,13 @@ def test_map_command_bad_options(capsys, maps_dir, argv, message):
 def test_map_plot_is_atomic(capsys, tmp_path):
     out_dir = tmp_path / "figs"
     out_dir.mkdir()
-    (out_dir / "map.png").write_bytes(b"precious")
+    (out_dir / "bad-map.png").write_bytes(b"precious")
     bad = tmp_path / "bad.toml"
     bad.write_text("start = [1, 1]\n")
     status, _, _ = run(capsys, "map", bad, "--plot", out_dir)
     assert status == 2
-    assert [p.name for p in out_dir.iterdir()] == ["map.png"] and (out_dir / "map.png").read_bytes() == b"precious"
+    assert [p.name for p in out_dir.iterdir()] == ["bad-map.png"]
+    assert (out_dir / "bad-map.png").read_bytes() == b"precious"
 
 
 def _frame_is_blank(png: bytes) -> bool:
@@ -538,7 +539,9 @@ def test_simulate_plots_are_not_clipped(capsys, maps_dir, tmp_path):
     status, _, err = run(capsys, "simulate", maps_dir / "small_house.csv", "--minutes", 10, "--seed", 1,
                          "--plot", tmp_path)
     assert status == 0, err
-    for name in ("map.png", "trace.png", "coverage.png"):
+    seed = lawnsim.run_seeds(1, 1)[1][0]  # the plotted run's own seed names the files
+    for kind in ("map", "trace", "coverage"):
+        name = f"small_house-random-seed{seed}-{kind}.png"
         assert _frame_is_blank((tmp_path / name).read_bytes()), name
 
 
@@ -550,7 +553,7 @@ def test_map_plots_of_any_shape_are_not_clipped(capsys, tmp_path, shape):
                               for r in range(rows)) + "\n")
     status, _, err = run(capsys, "map", path, "--plot", tmp_path)
     assert status == 0, err
-    assert _frame_is_blank((tmp_path / "map.png").read_bytes())
+    assert _frame_is_blank((tmp_path / "wide-map.png").read_bytes())
 
 
 # -- the documentation's examples ---------------------------------------------------

@@ -110,8 +110,7 @@ def test_cli_flags_come_from_the_schema_with_one_line_errors(capsys, maps_dir, a
 
 @pytest.mark.parametrize("command", ["simulate", "compare", "grow"])
 def test_every_command_with_mower_options_has_every_driving_flag_with_its_help(capsys, command):
-    with pytest.raises(SystemExit):
-        main([command, "--help"])
+    assert main([command, "--help"]) == 0  # help is printed, not an error
     text = " ".join(capsys.readouterr().out.split())
     for name in ("body_radius", "edge_every", *DRIVING_OPTIONS):
         assert f"{OPTIONS[name].flag} " in text

@@ -57,6 +57,5 @@ def test_off_a_terminal_lines_on_it_a_bar_and_tqdm_disable_turns_both_off(monkey
 def test_every_long_command_has_quiet(capsys, command):
     from lawnsim.cli import main
 
-    with pytest.raises(SystemExit):
-        main([command, "--help"])
+    assert main([command, "--help"]) == 0  # help is printed, not an error
     assert "--quiet" in capsys.readouterr().out

@@ -1,0 +1,457 @@
+"""The CLI's options: click options generated from the schema (:mod:`lawnsim.options`), and one table of the
+options the schema does not hold yet.
+
+:func:`option` is the one way a command gets an option: a name of :data:`lawnsim.options.OPTIONS` becomes a
+click option through :func:`schema_option` (its flag, metavar, help with the unit, default and check all come
+from the :class:`~lawnsim.options.Option`); any other name is looked up in this module's table
+(:func:`_cli_options`). When the schema gains an entry (motion, battery, grass, schedule...), its row here is deleted and
+every command that asks for the name gets the schema's option: a one-line change.
+
+The parameter types turn the text typed into a checked value, or fail with the predicate only
+(``must be > 0 s, got 0``); :mod:`lawnsim.cli.core` prefixes it with ``argument --dt:``. A value that is
+not text (a default) is passed through unchecked: defaults are checked where they are declared.
+This module imports the standard library, click and the stdlib-only :mod:`lawnsim.options` and
+:mod:`lawnsim.units`; what needs NumPy (the strategies, the presets, the battery) is imported inside.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, NamedTuple
+
+import click
+
+from ..options import OPTIONS, Option, shown
+from ..units import WITH_UNIT, DurationError, parse_duration
+from ..units import shown as typed_text
+
+_UNIT_NAMES = {"s": "seconds", "min": "minutes", "h": "hours", "m": "metres", "m/s": "metres a second",
+               "mm": "millimetres", "mm/day": "millimetres a day", "weeks": "weeks", "days": "days"}
+
+
+class Time(NamedTuple):
+    """A time as the user typed it, and in seconds (converted exactly: ``1.1h`` is 3960 s)."""
+
+    text: str
+    seconds: float
+
+
+class _Type(click.ParamType):
+    """A parameter type: :meth:`parse` the text, or raise ``ValueError`` with the predicate."""
+
+    name = "value"
+
+    def convert(self, value, param, ctx):
+        if not isinstance(value, str):  # a default, or a value converted already
+            return value
+        try:
+            return self.parse(value)
+        except (ValueError, TypeError) as err:
+            self.fail(str(err), param, ctx)
+
+    def parse(self, text: str):  # pragma: no cover - every type defines it
+        raise NotImplementedError
+
+
+def number(text: str, unit: str = "") -> float:
+    """A finite number; the message says what is wrong, in the option's unit."""
+    try:
+        value = float(text)
+    except ValueError:
+        hint = ""
+        if unit and WITH_UNIT.match(text):
+            hint = f" (give the number alone: the unit is {_UNIT_NAMES.get(unit, unit)})"
+        raise ValueError(f"not a number: {typed_text(text)}{hint}") from None
+    if not math.isfinite(value):
+        raise ValueError(f"must be finite, got {text.strip()[:40]}")
+    return value
+
+
+@dataclass(frozen=True)
+class Number(_Type):
+    """A finite number of ``unit``, > 0 (``zero=True``: >= 0)."""
+
+    unit: str = ""
+    zero: bool = False
+    name = "number"
+
+    def parse(self, text):
+        value = number(text, self.unit)
+        if self.zero and value < 0:
+            raise ValueError(f"must be >= 0, got {text.strip()[:40]}")
+        if not self.zero and value <= 0:
+            raise ValueError(f"must be > 0 {self.unit}, got {text.strip()}".replace("  ", " "))
+        return value
+
+
+@dataclass(frozen=True)
+class Whole(_Type):
+    """A whole number in [``minimum``, ``maximum``]; ``what`` follows the maximum in the message."""
+
+    minimum: int
+    maximum: int | None = None
+    what: str = ""
+    name = "whole number"
+
+    def parse(self, text):
+        digits = text.strip()
+        if len(digits) > 100:
+            raise ValueError(f"far too large: {typed_text(text)}")
+        try:
+            value = int(digits)
+        except ValueError:
+            raise ValueError(f"not a whole number: {typed_text(text)}") from None
+        if value < self.minimum:
+            raise ValueError(f"must be >= {self.minimum}, got {digits}")
+        if self.maximum is not None and value > self.maximum:
+            raise ValueError(f"must be at most {self.maximum:,}{self.what}, got {digits}")
+        return value
+
+
+@dataclass(frozen=True)
+class Duration(_Type):
+    """A duration in seconds, by :func:`lawnsim.units.parse_duration` (``unit``: a bare number of it;
+    ``typed``: a :class:`Time`, the text with the seconds)."""
+
+    unit: str | None = None
+    typed: bool = False
+    name = "time"
+
+    def parse(self, text):
+        try:
+            seconds = parse_duration(text, self.unit)
+        except DurationError as err:
+            raise ValueError(str(err)) from None
+        return Time(text.strip(), seconds) if self.typed else seconds
+
+
+class Times(_Type):
+    """``"30m,1h,5400"`` -> a list of :class:`Time` (seconds without a unit)."""
+
+    name = "times"
+
+    def parse(self, text):
+        times = []
+        for item in text.split(","):
+            item = item.strip()
+            if not item:
+                raise ValueError(f"an empty time in {typed_text(text)}")
+            times.append(Duration(typed=True).parse(item))
+        return times
+
+
+class BatteryType(_Type):
+    """``RUN_MIN,CHARGE_MIN`` in minutes -> :class:`lawnsim.Battery`."""
+
+    name = "battery"
+
+    def parse(self, text):
+        from ..battery import Battery
+
+        parts = text.split(",")
+        if len(parts) != 2:
+            raise ValueError(f"expected RUN_MIN,CHARGE_MIN in minutes, e.g. 70,60; got {typed_text(text)}")
+        values = []
+        for name, part in zip(("RUN_MIN", "CHARGE_MIN"), parts):
+            try:
+                values.append(number(part, "min"))
+            except ValueError as err:
+                raise ValueError(f"{name}: {err}") from None
+        try:
+            return Battery(*values)
+        except ValueError as err:
+            raise ValueError(str(err).replace("battery run_min", "RUN_MIN")
+                             .replace("battery charge_min", "CHARGE_MIN")) from None
+
+
+class PathType(_Type):
+    """A path that is not empty."""
+
+    name = "path"
+
+    def parse(self, text):
+        if not text.strip():
+            raise ValueError("an empty path")
+        return Path(text)
+
+
+@dataclass(frozen=True)
+class Names(_Type):
+    """One of ``choices`` (a callable giving them: the registry is read when the command is built)."""
+
+    choices: tuple
+    name = "choice"
+
+    def parse(self, text):
+        if text not in self.choices:
+            raise ValueError(f"invalid choice: {text!r} (choose from {', '.join(map(repr, self.choices))})")
+        return text
+
+
+class StrategyList(_Type):
+    """``"random,spiral"`` -> the strategies' names, each registered, without repeats."""
+
+    name = "strategies"
+
+    def parse(self, text):
+        from ..strategies import STRATEGIES
+
+        names = [name.strip() for name in text.split(",")]
+        if "" in names:
+            raise ValueError(f"an empty strategy name in {typed_text(text)}")
+        unknown = [name for name in names if name not in STRATEGIES]
+        if unknown:
+            raise ValueError(f"unknown strategy {typed_text(unknown[0])}; choose from {', '.join(STRATEGIES)}")
+        return list(dict.fromkeys(names))
+
+
+class ClockTime(_Type):
+    """``"09:30"`` or ``"9.5"`` -> hours after midnight, in [0, 24)."""
+
+    name = "time of day"
+
+    def parse(self, text):
+        item = text.strip()
+        if ":" in item:
+            hours, _, minutes = item.partition(":")
+            try:
+                value = int(hours) + int(minutes) / 60
+            except ValueError:
+                raise ValueError(f"not a time of day: {text!r} (use e.g. 09:30)") from None
+            if not 0 <= int(minutes) < 60:
+                raise ValueError(f"not a time of day: {text!r} (use e.g. 09:30)")
+        else:
+            value = Number("h", zero=True).parse(item)
+        if not 0 <= value < 24:
+            raise ValueError(f"must lie in [0, 24), got {text}")
+        return value
+
+
+class Share(_Type):
+    """A share of the lawn in (0, 1]."""
+
+    name = "share"
+
+    def parse(self, text):
+        value = number(text)
+        if not 0 < value <= 1:
+            raise ValueError(f"must lie in (0, 1], got {text}")
+        return value
+
+
+class Legend(_Type):
+    """``"lawn=#22b14c,obstacle=#808080+#ffffff"`` -> a legend dict."""
+
+    name = "legend"
+
+    def parse(self, text):
+        legend = {}
+        for item in text.split(","):
+            key, sep, colours = item.partition("=")
+            if not sep or not colours.strip():
+                raise ValueError(f"expected CLASS=#RRGGBB[+#RRGGBB...], got {item.strip()!r}")
+            legend[key.strip()] = [c.strip() for c in colours.split("+")]
+        return legend
+
+
+@dataclass(frozen=True)
+class SchemaType(_Type):
+    """The type of a schema option's flag: :meth:`lawnsim.options.Option.parse`, once."""
+
+    option: Option
+    name = "value"
+
+    def parse(self, text):
+        return self.option.parse(text)
+
+
+def schema_option(option: Option, default=None, *, use_default: bool = False) -> click.Option:
+    """The click option of a schema entry: its flag, metavar, help with its default, and its check.
+
+    ``default`` (with ``use_default``) replaces the schema's default for one command (``compare``'s
+    disc cutter); it is shown in the help as the schema's is."""
+    value = default if use_default else option.default
+    text = option.help
+    if value is not None and "default" not in text:
+        text += f" (default {value if isinstance(value, str) else shown(value)})"
+    if isinstance(option.values, tuple):  # names: the metavar lists them, as argparse's choices did
+        metavar = "{" + ",".join(option.values) + "}"
+        kind = Names(option.values)
+    else:
+        metavar, kind = option.metavar or "VALUE", SchemaType(option)
+    return click.Option([option.flag, option.name], type=kind, default=value, metavar=metavar, help=text,
+                        show_default=False)
+
+
+@dataclass(frozen=True)
+class Spec:
+    """A CLI option the schema does not hold yet: its flag, type, metavar, help (``{default}``: its default,
+    as shown), default, and whether it is a flag (no value)."""
+
+    flag: str
+    type: Any = None
+    metavar: str | None = None
+    help: str = ""
+    default: Any = None
+    is_flag: bool = False
+    dest: str | None = None
+    shown: Any = field(default=None)
+
+    def build(self, default=None, *, use_default: bool = False, help: str | None = None) -> click.Option:
+        value = default if use_default else self.default
+        text = (help or self.help).replace("{default}", _plain_default(value if self.shown is None else self.shown))
+        names = [self.flag] + ([self.dest] if self.dest else [])
+        if self.is_flag:  # a plain boolean flag: never flag_value (click 8.2-8.3 changed its defaults)
+            return click.Option(names, is_flag=True, default=False, help=text)
+        return click.Option(names, type=self.type() if isinstance(self.type, type) else self.type, metavar=self.metavar,
+                            default=value, help=text, show_default=False)
+
+
+def _plain_default(value) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+_MAP_FORMATS = ("ground map file: .csv squares (L lawn, O obstacle, S start), .toml garden outlines or .png picture "
+                "(maps/README.md); --cell sets its cell size")
+MAP_HELP = _MAP_FORMATS
+"""What a MAP argument takes, for the help of each command that reads a map."""
+
+
+def _strategies() -> tuple:
+    from ..strategies import STRATEGIES
+
+    return tuple(STRATEGIES)
+
+
+def _exact_strategies() -> tuple:
+    from ..strategies import STRATEGIES
+
+    return tuple(name for name, s in STRATEGIES.items() if s.exact)
+
+
+def _presets() -> tuple:
+    from ..mowers import PRESETS
+
+    return tuple(PRESETS)
+
+
+def _cli_options() -> dict[str, Spec]:
+    """The options not in :data:`lawnsim.options.OPTIONS` yet, by name (the library's keyword where it has one).
+
+    Built when a command is built: the defaults come from :mod:`lawnsim.defaults` and :mod:`lawnsim.seeds`,
+    which import NumPy."""
+    from ..defaults import DEFAULT_DT, DEFAULT_N, MOWER_SPEED
+    from ..seeds import MAX_RUNS, SEED_LIMIT
+    from ..mowers import PRESETS
+
+    bar = "by default: a bar on a terminal, else a line on stderr every 10 s, for jobs longer than a few seconds"
+    return {
+        # duration of a run (simulate, compare): one of three, --hours by default
+        "hours": Spec("--hours", Duration("h", typed=True), "H", "simulated time [h] (default {default} h)"),
+        "minutes": Spec("--minutes", Duration("min", typed=True), "M", "simulated time [min]"),
+        "seconds": Spec("--seconds", Duration("s", typed=True), "S", "simulated time [s]"),
+        # motion
+        "dt": Spec("--dt", Number("s"), "DT", "time step [s] (default {default} s)", DEFAULT_DT),
+        "exact": Spec("--exact", help="exact motion: straight to the wall, no time step", is_flag=True),
+        "n": Spec("--n", Whole(1), "N", f"pixels per metre of the coverage map (default {DEFAULT_N}, or the fewest "
+                  "above it that put a whole number in a cell of the map)"),
+        "v": Spec("--v", Number("m/s"), "V", "speed [m/s] (default {default} m/s)", MOWER_SPEED),
+        "cell": Spec("--cell", Number("m"), "M", "cell size [m] of the map: CSV squares' side (default 1), TOML "
+                     "rasterisation (default the file's or 0.1), PNG resampling (default one pixel)"),
+        # seeds and runs
+        "seed": Spec("--seed", Whole(0, SEED_LIMIT - 1, " (seeds are 32-bit)"), "S",
+                     "master seed of the runs, a whole number in [0, 4,294,967,295], as lawnsim.run_many's seed "
+                     "(default: fresh, printed); each run has its own seed, derived from it, which the output names "
+                     "for lawnsim.simulate(..., seed=)"),
+        "runs": Spec("--runs", Whole(1, MAX_RUNS, " runs per call"), "R",
+                     f"independent runs, at most {MAX_RUNS:,} (default {{default}})", 1),
+        # the rest of the mower
+        "battery": Spec("--battery", BatteryType, "RUN_MIN,CHARGE_MIN", "battery and charging station at the "
+                        "start, e.g. 70,60: minutes of cutting on a charge, minutes to charge (default: none)"),
+        "mower": Spec("--mower", Names(_presets()), "NAME",
+                      f"a real mower's options, each with its source (lawnsim.mowers; {', '.join(PRESETS)}): cutter, "
+                      "body, speed, battery, bounce, turning speed, motion noise, edge pass, exact motion and --n 10; "
+                      "an option given on the command line overrides the preset's"),
+        "strategy": Spec("--strategy", Names(_strategies()), "NAME",
+                         f"movement strategy: {', '.join(_strategies())} (lawnsim strategies; default {{default}})",
+                         "random"),
+        "exact_strategy": Spec("--strategy", Names(_exact_strategies()), "NAME", "movement strategy, one that runs "
+                               f"with exact motion: {', '.join(_exact_strategies())} (default {{default}})", "random",
+                               dest="strategy"),
+        "strategies": Spec("--strategies", StrategyList, "NAME,NAME,...",
+                           "strategies to compare (default: all; with --exact, all that run without a time step)"),
+        "checkpoints": Spec("--checkpoints", Times, "T,T,...", "also report the coverage at these times, e.g. "
+                            "30m,1h,90m (units s, m or min, h, d, w; seconds without one)"),
+        # output
+        "plot": Spec("--plot", PathType, "DIR", "write the figures of the last run into DIR (created if need be), "
+                     "named after the map, the strategy and the run's own seed: MAP-STRATEGY-seedS-map.png, "
+                     "-trace.png, -coverage.png"),
+        "json": Spec("--json", help="print one JSON object instead of text", is_flag=True),
+        "quiet": Spec("--quiet", help=f"no progress ({bar})", is_flag=True),
+        # grow: the schedule, the grass, the search
+        "weeks": Spec("--weeks", Number("weeks"), "WEEKS", "simulated weeks (default {default})", 4.0),
+        "run_days": Spec("--days", Number("days"), "DAYS", "simulated days (instead of --weeks)", dest="run_days"),
+        "hours_per_day": Spec("--hours-per-day", Number("h"), "H", "length of the daily mowing window [h], at most "
+                              "24 (default {default} h)", 10.0),
+        "start": Spec("--start", ClockTime, "HH:MM", "when the window opens, a time of day (default 09:00)", 9.0),
+        "weekdays": Spec("--weekdays", None, "DAYS", "days with a window, e.g. mon-fri or mon,wed,fri "
+                         "(default all)", "all"),
+        "growth": Spec("--growth", Number("mm/day", zero=True), "MM_PER_DAY", "growth rate [mm/day]; with "
+                       "--temperatures the rate at 20 °C (default {default} mm/day)", 5.3),
+        "temperatures": Spec("--temperatures", PathType, "FILE", "daily mean temperatures [°C], one a line from "
+                             "day 0 (PACE Turf's growth potential; a first line that is no number is a header)"),
+        "cutting_height": Spec("--cutting-height", Number("mm"), "MM", "the mower's cutting height [mm]: it cuts "
+                               "the grass to it, and the one-third rule keeps the lawn under 1.5 times it (default "
+                               "{default} mm)", 30.0),
+        "max_height": Spec("--max-height", Number("mm"), "MM", "cap on the grass height [mm], an assumption "
+                           "(default {default} mm)", 150.0),
+        "start_height": Spec("--start-height", Number("mm"), "MM", "the lawn's height [mm] at the start "
+                             "(default: the cutting height)"),
+        "burn_in": Spec("--burn-in", Duration(), "SPAN", "time left out of the steady state, e.g. 7d (units s, m "
+                        "or min, h, d, w; default 7d)", 7 * 86400.0),
+        "sample_every": Spec("--sample-every", Duration(), "SPAN", "interval of the height samples, e.g. 1h or "
+                             "15m (default 1h)", 3600.0),
+        "no_battery": Spec("--no-battery", help="a mower that never charges (instead of --battery)", is_flag=True),
+        "find_hours": Spec("--find-hours", Share, "SHARE", "instead: the least hours a day that keep SHARE "
+                           "(in (0, 1]) of the lawn within the one-third rule at each day's worst moment "
+                           "(bisection over 0-24 h, per run)"),
+        "steps": Spec("--steps", Whole(1), "K", "halvings of the bisection (default {default}: 24/2^9 = 0.047 h)", 9),
+        "table": Spec("--table", PathType, "FILE.csv", "write the samples (or the search) as CSV"),
+        # map
+        "scale": Spec("--scale", Number("m"), "M", "PNG only: metres per pixel"),
+        "legend": Spec("--legend", Legend, "CLASS=#RRGGBB,...", "PNG only: colours of lawn, obstacle and start "
+                       "pixels, e.g. lawn=#22b14c,obstacle=#808080+#ffffff"),
+        # report
+        "data": Spec("--data", PathType, "DIR", "folder of the result tables (default {default})", Path("data")),
+        "maps": Spec("--maps", PathType, "DIR", "folder of the ground maps (default {default})", Path("maps")),
+        "out": Spec("--out", PathType, "DIR", "output folder (default {default})", Path("report")),
+        # sweep
+        "scheduler": Spec("--scheduler", None, "ADDRESS", "dask scheduler, e.g. tcp://host:8786 (default "
+                          "$LAWNSIM_SCHEDULER; unset: run in this process)"),
+        "resume": Spec("--resume", PathType, "DIR", "continue the sweep in this folder"),
+        "sweep_out": Spec("--out", PathType, "DIR", "folder of a new sweep (default SPEC.sweep beside the spec); "
+                          "with --resume, where the tables go", dest="out"),
+        "chunk_runs": Spec("--chunk-runs", Whole(1), "R", "runs per task (default: about 1 s of work)"),
+        "task_seconds": Spec("--task-seconds", Number("s"), "S", "work per task [s] when --chunk-runs is not "
+                             "given (default {default} s; more for hundreds of workers)", 1.0),
+    }
+
+
+_TABLE: dict[str, Spec] = {}
+
+
+def option(name: str, *, help: str | None = None, **default) -> click.Option:
+    """The click option ``name``: the schema's when :data:`lawnsim.options.OPTIONS` has it, else this
+    module's table's. ``default=...`` replaces the default for one command."""
+    if name in OPTIONS:
+        return schema_option(OPTIONS[name], default.get("default"), use_default="default" in default)
+    if not _TABLE:
+        _TABLE.update(_cli_options())
+    return _TABLE[name].build(default.get("default"), use_default="default" in default, help=help)
+
+
+def map_argument(name: str = "map", *, many: bool = False) -> click.Argument:
+    """The MAP argument (``many``: one or more)."""
+    return click.Argument([name], type=PathType(), metavar="MAP", nargs=-1 if many else 1, required=True)
