@@ -86,7 +86,9 @@ def _expand(params, args: list[str]) -> tuple[list[str], dict[str, int]]:
         if param is not None:
             order.setdefault(param.name, i)
         if param is not None and not param.is_flag and not eq:
-            if i + 1 >= len(args) or _looks_like_option(args[i + 1]):
+            if i + 1 >= len(args):
+                raise click.UsageError(f"argument {name}: expected one argument")
+            if _looks_like_option(args[i + 1]):
                 raise click.UsageError(f"argument {name}: {DASH_HINT}")
             out += [name, args[i + 1]]
             i += 2
