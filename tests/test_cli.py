@@ -98,6 +98,9 @@ def _bad(tmp_path):
         (["simulate", "{simple}", "--seed", "99999999999"], "argument --seed: must be at most 4,294,967,295"),
         (["simulate", "{simple}", "--checkpoints", "30x"], "argument --checkpoints: not a time: '30x'"),
         (["simulate", "{simple}", "--frobnicate"], "unrecognized arguments: --frobnicate"),
+        (["simulate", "{simple}", "{simple}"], "unrecognized arguments: "),
+        (["simulate", "{simple}", "--plot"], "argument --plot: expected one argument"),
+        (["simulate", "{simple}", "--plot", "--json"], "argument --plot: expected one argument (write a value that"),
         (["simulate"], "the following arguments are required: MAP"),
         ([], "the following arguments are required: COMMAND"),
         (["mow"], "invalid choice: 'mow'"),
@@ -259,3 +262,39 @@ def test_abbreviations_and_negative_values_as_argparse_had_them(capsys, maps_dir
     assert json.loads(capsys.readouterr().out)["driving"]["curvature_per_m"] == -0.5
     assert main(["simulate", simple, "--c", "1"]) == 2  # --cell, --checkpoints, --curvature, --cutting-...
     assert capsys.readouterr().err.startswith("lawnsim: error: ambiguous option: --c could match --cell, --checkpoints")
+
+
+def test_any_schema_option_becomes_a_click_option_with_its_flag_help_default_and_check():
+    """A new lawnsim.options entry needs no CLI code: params.schema_option turns it into a click option."""
+    import click
+    from click.testing import CliRunner
+
+    from lawnsim.cli.params import schema_option
+    from lawnsim.options import Option, Range
+
+    toy = Option("wobble_rate", "driving", "1/m", "toy wobbles [1/m] while driving", 0.0, Range(0.0, 2.0), "PER_M")
+    cmd = click.Command("toy", params=[schema_option(toy)], callback=lambda wobble_rate: print(repr(wobble_rate)))
+    runner = CliRunner()
+    assert runner.invoke(cmd, ["--wobble-rate", "1.5"]).output == "1.5\n"
+    assert runner.invoke(cmd, []).output == "0.0\n"
+    refused = runner.invoke(cmd, ["--wobble-rate", "3"])
+    assert refused.exit_code == 2 and "must lie in [0, 2], got 3" in refused.output
+    text = " ".join(runner.invoke(cmd, ["--help"]).output.split())
+    assert "--wobble-rate PER_M toy wobbles [1/m] while driving (default 0)" in text
+
+
+def test_the_cli_parses_a_schema_option_once(capsys, maps_dir, monkeypatch):
+    from lawnsim.options import Option
+
+    calls = []
+    parse = Option.parse
+
+    def counted(self, text):
+        calls.append(self.name)
+        return parse(self, text)
+
+    monkeypatch.setattr(Option, "parse", counted)
+    assert main(["simulate", str(maps_dir / "simple.csv"), "--minutes", "1", "--seed", "1", "--body-radius", "0.1",
+                 "--heading-noise", "0.05", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["body_radius"] == 0.1
+    assert sorted(calls) == ["body_radius", "heading_noise"]

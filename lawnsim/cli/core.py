@@ -38,13 +38,15 @@ class Command(click.Command):
     ``exclusive``: groups of parameter names of which at most one may be given."""
 
     def __init__(self, *args, exclusive: tuple[tuple[str, ...], ...] = (), **kwargs):
-        kwargs.setdefault("context_settings", CONTEXT)
+        kwargs.setdefault("context_settings", {**CONTEXT, "allow_extra_args": True})  # checked below
         super().__init__(*args, **kwargs)
         self.exclusive = exclusive
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
         args, order = _expand(self.get_params(ctx), args)
         rest = super().parse_args(ctx, args)
+        if ctx.args:  # argparse's words, not click's "Got unexpected extra argument (b)"
+            raise click.UsageError(f"unrecognized arguments: {' '.join(ctx.args)}", ctx)
         for group in self.exclusive:
             typed = [name for name in group if ctx.get_parameter_source(name) is ParameterSource.COMMANDLINE]
             if len(typed) > 1:
