@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from lawnsim import sweep
-from lawnsim.cli import UsageError, build_parser
+from lawnsim.cli import build_parser
 from lawnsim.units import DurationError, parse_duration
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -64,14 +64,25 @@ def test_bad_durations_are_one_line_naming_the_text(text, message):
     assert str(info.value).startswith(message) and "\n" not in str(info.value)
 
 
+def _parsed(argv: list[str]) -> dict:
+    """The parameters of ``lawnsim COMMAND ...`` as the command's callback would get them (nothing runs)."""
+    command = build_parser().commands[argv[0]]
+    with command.make_context(argv[0], argv[1:]) as ctx:
+        return ctx.params
+
+
 def test_one_point_one_hours_is_3960_s_on_the_command_line(maps_dir):
-    parser = build_parser()
-    args = parser.parse_args(["simulate", str(maps_dir / "simple.csv"), "--hours", "1.1", "--checkpoints", "1.1h,66m"])
-    assert args.hours.seconds == 3960.0 and [t.seconds for t in args.checkpoints] == [3960.0, 3960.0]
-    args = parser.parse_args(["grow", str(maps_dir / "simple.csv"), "--burn-in", "1.1h", "--sample-every", "0.7d"])
-    assert args.burn_in == 3960.0 and args.sample_every == 60480.0
-    with pytest.raises(UsageError, match=r"^argument --burn-in: not a time: '7days'"):
-        parser.parse_args(["grow", str(maps_dir / "simple.csv"), "--burn-in", "7days"])
+    import click
+
+    from lawnsim.cli.core import usage_message
+
+    args = _parsed(["simulate", str(maps_dir / "simple.csv"), "--hours", "1.1", "--checkpoints", "1.1h,66m"])
+    assert args["hours"].seconds == 3960.0 and [t.seconds for t in args["checkpoints"]] == [3960.0, 3960.0]
+    args = _parsed(["grow", str(maps_dir / "simple.csv"), "--burn-in", "1.1h", "--sample-every", "0.7d"])
+    assert args["burn_in"] == 3960.0 and args["sample_every"] == 60480.0
+    with pytest.raises(click.BadParameter) as info:
+        _parsed(["grow", str(maps_dir / "simple.csv"), "--burn-in", "7days"])
+    assert usage_message(info.value).startswith("argument --burn-in: not a time: '7days'")
 
 
 def test_one_point_one_hours_is_3960_s_in_a_sweep_spec(tmp_path):

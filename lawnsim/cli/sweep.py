@@ -84,11 +84,9 @@ def _dask_client_body(address: str, from_env: bool):
     try:
         client = Client(address)  # waits distributed.comm.timeouts.connect (dask config) for the scheduler
     except (OSError, TimeoutError, ValueError) as err:
-        raise UsageError(f"{where}: cannot reach the scheduler: {_one_line(err)}") from None
+        reason = " ".join(str(err).split()) or type(err).__name__
+        raise UsageError(f"{where}: cannot reach the scheduler: {reason}") from None
     try:
         yield client
     finally:
         client.close(timeout=2)
-
-
-# -- main --------------------------------------------------------------------------------
