@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .maps import GroundMap
+from .options import shown
 from .planning import distance_tree
 from .seeds import short_repr
 
@@ -75,7 +76,7 @@ class Battery:
                 raise ValueError(f"battery {name} must be a finite number of minutes (at most {MAX_MINUTES:.4g}), "
                                  f"got {short_repr(value)}")
             if minutes < 0 or (strict and minutes == 0):
-                raise ValueError(f"battery {name} must be {'>' if strict else '>='} 0 min, got {minutes:g}")
+                raise ValueError(f"battery {name} must be {'>' if strict else '>='} 0 min, got {shown(minutes)}")
             object.__setattr__(self, name, minutes)
 
     @property

@@ -79,7 +79,7 @@ import warnings  # noqa: E402
 from pathlib import Path  # noqa: E402
 from typing import NamedTuple  # noqa: E402
 
-from .options import MOWER_OPTIONS  # noqa: E402  (the standard library's only, as units)
+from .options import MOWER_OPTIONS, shown  # noqa: E402  (the standard library's only, as units)
 from .units import WITH_UNIT, DurationError, parse_duration  # noqa: E402
 from .units import shown as _shown  # noqa: E402
 
@@ -550,30 +550,13 @@ def _add_grow_command(commands) -> None:
 
 
 def _temperatures(path: Path) -> list[float]:
-    """Daily mean temperatures from a file: one number a line (a first line that is not a number is a header)."""
+    """Daily mean temperatures from --temperatures FILE (:func:`lawnsim.growth.read_temperatures`)."""
+    from .growth import read_temperatures
+
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise UsageError(f"--temperatures {path}: {err.strerror}") from None
-    except UnicodeDecodeError:
-        raise UsageError(f"--temperatures {path}: not a text file") from None
-    values = []
-    for number, line in enumerate(text.splitlines(), start=1):
-        item = line.split(",")[0].strip()
-        if not item or item.startswith("#"):
-            continue
-        try:
-            value = float(item)
-        except ValueError:
-            if not values and number == 1:
-                continue  # a header
-            raise UsageError(f"{path}, line {number}: not a temperature: {item!r}") from None
-        if not math.isfinite(value):
-            raise UsageError(f"{path}, line {number}: not a finite temperature: {item!r}")
-        values.append(value)
-    if not values:
-        raise UsageError(f"--temperatures {path}: no temperatures in the file")
-    return values
+        return read_temperatures(path)
+    except ValueError as err:
+        raise UsageError(f"--temperatures {err}") from None
 
 
 def _grow(args) -> str:
@@ -586,7 +569,7 @@ def _grow(args) -> str:
         raise UsageError(f"--table {args.table}: the folder {args.table.parent} does not exist")
     duration_s = args.run_days * 86400.0 if args.run_days is not None else args.weeks * 604800.0
     if args.hours_per_day > 24:
-        raise UsageError(f"--hours-per-day must be at most 24, got {args.hours_per_day:g}")
+        raise UsageError(f"--hours-per-day must be at most 24, got {shown(args.hours_per_day)}")
     if args.burn_in >= duration_s:
         raise UsageError(f"--burn-in {args.burn_in / 86400:g} d leaves nothing of a {duration_s / 86400:g}-day run")
     temps = _temperatures(args.temperatures) if args.temperatures is not None else None

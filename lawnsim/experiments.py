@@ -24,7 +24,7 @@ from .battery import Battery
 from .coverage import pixels_needed
 from .defaults import DEFAULT_DT, MAX_REDRAWS, MOWER_SPEED
 from .driving import driving_settings
-from .options import takes_driving_options
+from .options import shown, takes_driving_options
 from .inputs import (
     behaviour_record,
     call_kernel,
@@ -277,7 +277,7 @@ def _checkpoint_times(checkpoints_s, duration_s: float) -> list[float]:
         raise ValueError("checkpoints_s is empty")
     bad = [t for t in times if not (math.isfinite(t) and 0 <= t <= duration_s)]
     if bad:
-        raise ValueError(f"checkpoints must lie in [0, duration_s = {duration_s:g}] s, got {bad[0]:g}")
+        raise ValueError(f"checkpoints must lie in [0, duration_s = {duration_s:g}] s, got {shown(bad[0])}")
     return times
 
 
@@ -290,7 +290,7 @@ def _levels(levels) -> list[float]:
         raise ValueError(f"levels must be coverage fractions in [0, 1], got {_shown(levels)}") from None
     bad = [level for level in levels if not 0.0 <= level <= 1.0]
     if bad:
-        raise ValueError(f"coverage levels must lie in [0, 1], got {bad[0]:g}")
+        raise ValueError(f"coverage levels must lie in [0, 1], got {shown(bad[0])}")
     return levels
 
 

@@ -29,9 +29,12 @@ import tempfile
 import threading
 from pathlib import Path
 
+from .user_files import check_user_file
+
 __all__ = ["TABLE_FORMATS", "atomic_write", "interrupts_deferred", "read_table", "staged_files", "write_table"]
 
 TABLE_FORMATS = (".csv", ".parquet")
+MAX_TABLE_BYTES = 4 * 2**30  # [bytes] the largest table read_table opens (a sweep's runs table can be large)
 PARQUET_COMPRESSION = "zstd"  # 1.05 MB against snappy's 1.24 MB for data/'s tables, and faster to read
 
 
@@ -220,7 +223,9 @@ def read_table(path: str | os.PathLike, columns=None):
     import pandas as pd
 
     path = Path(path)
-    if _table_format(path) == ".parquet":
+    suffix = _table_format(path)
+    check_user_file(path, what="table", limit=MAX_TABLE_BYTES)  # a FIFO, a device or a folder is named, not opened
+    if suffix == ".parquet":
         import pyarrow.parquet as pq
 
         return pq.read_table(path, columns=columns).to_pandas()

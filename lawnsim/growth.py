@@ -56,16 +56,17 @@ from .inputs import (
     machine_record, motion_record, plan_record, trapped_error,
 )
 from .maps import GroundMap
-from .options import DRIVING_OPTIONS, OPTIONS, takes_driving_options
+from .options import DRIVING_OPTIONS, OPTIONS, shown, takes_driving_options
 from .progress import progress_bar
 from .mower import mower_settings
 from .planning import distance_tree
 from .seeds import resolve_seed, run_seeds
+from .user_files import UnreadableFile, read_user_text
 
 __all__ = [
     "DAY_S", "DEFAULT_CUTTING_HEIGHT_MM", "DEFAULT_GROWTH_MM_PER_DAY", "DEFAULT_MAX_HEIGHT_MM", "WEEKDAYS",
     "Grass", "GrowthResult", "Schedule", "grow", "growth_potential", "hours_for_share", "hours_summary",
-    "seasonal_temperatures", "steady_state",
+    "read_temperatures", "seasonal_temperatures", "steady_state",
 ]
 
 DAY_S = DAY  # [s]
@@ -77,8 +78,43 @@ ONE_THIRD = 1.5  # the one-third rule: cut again before the grass is 1.5 x the c
 COOL_SEASON_OPTIMUM_C = 20.0  # PACE Turf, cool-season (C3) grasses (docs/sources.md 3.5)
 COOL_SEASON_SPREAD_C = 5.5
 WEEKDAYS = ("mon", "tue", "wed", "thu", "fri", "sat", "sun")
+WEEKDAY_NAMES = ("monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday")
 MAX_SAMPLES = 1_000_000  # sample times of one run
+MAX_TEMPERATURE_FILE_BYTES = 4 * 2**20  # 4 MiB: a century of daily values is about 0.2 MiB
 DEFAULT_QUANTILES = (0.5, 0.9, 0.95, 0.99)
+
+
+def read_temperatures(path) -> list[float]:
+    """Daily mean temperatures [°C] from a text file: one number a line, day 0 first.
+
+    A first line that is not a number is a header; empty lines and lines that
+    start with ``#`` are skipped; of a CSV line only the first field is read.
+    The file goes through the gate every user file does
+    (:func:`lawnsim.user_files.read_user_text`: a regular file of at most 4 MiB).
+
+    Raises
+    ------
+    lawnsim.user_files.UnreadableFile
+        A ValueError with one line naming the file, and the line for a bad value.
+    """
+    text = read_user_text(path, what="temperature", limit=MAX_TEMPERATURE_FILE_BYTES)
+    values = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        item = line.split(",")[0].strip()
+        if not item or item.startswith("#"):
+            continue
+        try:
+            value = float(item)
+        except ValueError:
+            if not values and number == 1:
+                continue  # a header
+            raise UnreadableFile(f"{path}, line {number}: not a temperature: {item[:40]!r}") from None
+        if not math.isfinite(value) or abs(value) > 100:
+            raise UnreadableFile(f"{path}, line {number}: not a daily mean temperature in [-100, 100] °C: {item[:40]!r}")
+        values.append(value)
+    if not values:
+        raise UnreadableFile(f"{path}: no temperatures in the file")
+    return values
 
 
 def growth_potential(temperature_c, optimum_c: float = COOL_SEASON_OPTIMUM_C, spread_c: float = COOL_SEASON_SPREAD_C):
@@ -185,7 +221,7 @@ class Grass:
         if self.start_height_mm is not None:
             start = _number("start_height_mm", self.start_height_mm, low=cut)
             if start > self.max_height_mm:
-                raise ValueError(f"start_height_mm must be <= max_height_mm = {self.max_height_mm:g}, got {start:g}")
+                raise ValueError(f"start_height_mm must be <= max_height_mm = {self.max_height_mm:g}, got {shown(start)}")
             set_(self, "start_height_mm", start)
         set_(self, "optimum_c", _number("optimum_c", self.optimum_c))
         set_(self, "spread_c", _number("spread_c", self.spread_c, low=0.0, strict=True))
@@ -269,10 +305,10 @@ class Schedule:
     def __post_init__(self):
         hours = _number("hours_per_day", self.hours_per_day, low=0.0, strict=True)
         if hours > 24:
-            raise ValueError(f"hours_per_day must be <= 24, got {hours:g}")
+            raise ValueError(f"hours_per_day must be <= 24, got {shown(hours)}")
         start = _number("start_hour", self.start_hour, low=0.0)
         if start >= 24:
-            raise ValueError(f"start_hour must be < 24, got {start:g}")
+            raise ValueError(f"start_hour must be < 24, got {shown(start)}")
         object.__setattr__(self, "hours_per_day", hours)
         object.__setattr__(self, "start_hour", start)
         object.__setattr__(self, "days", parse_days(self.days))
@@ -336,9 +372,11 @@ def parse_days(days) -> tuple:
 
 def _weekday(item) -> int:
     if isinstance(item, str):
-        key = item.strip().lower()[:3]
-        if key in WEEKDAYS and len(item.strip()) >= 3:
-            return WEEKDAYS.index(key)
+        key = item.strip().lower()
+        if len(key) >= 3:  # "mon", "mond", "monday"; not "monkey"
+            for day, name in enumerate(WEEKDAY_NAMES):
+                if name.startswith(key):
+                    return day
         if re.fullmatch(r"[0-6]", item.strip()):
             return int(item)
         raise ValueError(f"days: {item!r} is not a weekday (mon, tue, ..., sun or 0-6)")
@@ -370,7 +408,7 @@ def _number(name, value, low=None, strict=False) -> float:
     if not math.isfinite(value):
         raise ValueError(f"{name} must be finite, got {value}")
     if low is not None and (value < low or (strict and value == low)):
-        raise ValueError(f"{name} must be {'>' if strict else '>='} {low:g}, got {value:g}")
+        raise ValueError(f"{name} must be {'>' if strict else '>='} {low:g}, got {shown(value)}")
     return value
 
 
@@ -593,7 +631,7 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     params = check_parameters(ground, duration_s, None, n, v)
     duration_s = params.duration_s
     if duration_s <= 0:
-        raise ValueError(f"duration_s must be > 0, got {duration_s:g}")
+        raise ValueError(f"duration_s must be > 0, got {shown(duration_s)}")
     model = growth_mower(dt, cutting_model, cutting_width, battery, strategy, body_radius, edge_every, **driving)
     if seeds is None:
         master, seeds = run_seeds(seed, runs)
@@ -621,10 +659,10 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     thresholds = np.array([one_third, *[h for h in extra if h != one_third]], dtype=np.float64)
     quantiles = np.array(sorted({_number("quantiles", q, low=0.0) for q in np.atleast_1d(quantiles)}), dtype=float)
     if quantiles.size and quantiles[-1] > 1:
-        raise ValueError(f"quantiles must lie in [0, 1], got {quantiles[-1]:g}")
+        raise ValueError(f"quantiles must lie in [0, 1], got {shown(quantiles[-1])}")
     window_start_s = _number("window_start_s", window_start_s, low=0.0)
     if window_start_s >= duration_s:
-        raise ValueError(f"window_start_s must be < duration_s = {duration_s:g}, got {window_start_s:g}")
+        raise ValueError(f"window_start_s must be < duration_s = {duration_s:g}, got {shown(window_start_s)}")
     hours = np.full(runs, schedule.hours_per_day) if hours is None else np.asarray(hours, dtype=float)
 
     rows, cols = ground.shape
@@ -684,7 +722,7 @@ def _times(name, values, duration_s) -> np.ndarray:
     times = np.unique(np.atleast_1d(np.asarray(values, dtype=float)))
     bad = times[~((times >= 0) & (times <= duration_s))]
     if bad.size:
-        raise ValueError(f"{name} must lie in [0, duration_s = {duration_s:g}] s, got {bad[0]:g}")
+        raise ValueError(f"{name} must lie in [0, duration_s = {duration_s:g}] s, got {shown(bad[0])}")
     return times
 
 
@@ -854,7 +892,7 @@ def hours_for_share(
     """
     share = _number("share", share, low=0.0, strict=True)
     if share > 1:
-        raise ValueError(f"share must be <= 1, got {share:g}")
+        raise ValueError(f"share must be <= 1, got {shown(share)}")
     if statistic not in STATISTICS:
         raise ValueError(f"statistic must be one of {', '.join(STATISTICS)}; got {statistic!r}")
     lo, hi = (_number("hours_range", h, low=0.0) for h in hours_range)

@@ -29,6 +29,7 @@ from .edges import edge_route
 from .first_use import announce_compiling
 from .maps import GroundMap
 from .mower import Mower
+from .options import shown
 from .seeds import short_repr
 from .planning import distance_tree
 
@@ -231,7 +232,7 @@ def machine_record(ground: GroundMap, params: Parameters, mower: Mower) -> Machi
         if battery.run_s < MIN_BATTERY_RUN_S:
             raise ValueError(
                 f"the battery's run time must be at least {MIN_BATTERY_RUN_S:g} s "
-                f"({MIN_BATTERY_RUN_S / 60:.3g} min), got {battery.run_s:g} s"
+                f"({MIN_BATTERY_RUN_S / 60:.3g} min), got {shown(battery.run_s)} s"
             )
         if params.dt is None:
             run, charge = battery.run_s, battery.charge_s

@@ -67,7 +67,7 @@ def shown(value) -> str:
     if isinstance(value, float) and value.is_integer() and abs(value) < 1e16:
         return f"{value:.0f}"
     if isinstance(value, float):
-        return repr(value)
+        return repr(float(value))  # 24.0000001, not np.float64(24.0000001)
     from .seeds import short_repr  # here: it imports NumPy, and the CLI imports this module first thing
 
     return short_repr(value)

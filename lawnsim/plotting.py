@@ -23,6 +23,7 @@ from matplotlib.ticker import AutoMinorLocator, MultipleLocator
 
 from .coverage import lawn_pixels
 from .maps import GroundMap
+from .options import shown
 from .result import SimulationResult
 
 __all__ = ["plot_map", "plot_trace", "plot_coverage", "animate_trace"]
@@ -302,7 +303,7 @@ def animate_trace(
         raise ValueError(f"frames must be a whole number >= 2, got {frames!r}")
     seconds = result.duration_s if seconds is None else float(seconds)
     if not 0 < seconds <= result.duration_s:
-        raise ValueError(f"seconds must lie in (0, {result.duration_s:g}] (the run's duration), got {seconds:g}")
+        raise ValueError(f"seconds must lie in (0, {result.duration_s:g}] (the run's duration), got {shown(seconds)}")
 
     ax = plot_map(result.ground, ax=ax, legend=False)
     trace = result.trace

@@ -2,7 +2,7 @@
 
 :func:`build_report` computes, section by section, the numbers the report quotes
 from the tables in ``data/`` (the sweeps' per-run and curve tables in Parquet, the
-small summaries in CSV; all read with :func:`lawnsim.files.read_table`) and draws
+small summaries in CSV; all read through the gate of :mod:`lawnsim.user_files`) and draws
 every figure from the same tables (and the maps in ``maps/``). Each ``_*_section``
 function returns plain data (numbers, names, lists of rows); the prose, the
 tables and the number formats are in the Jinja2 template ``report.md.j2``
@@ -21,7 +21,9 @@ previous report as it was.
 
 from __future__ import annotations
 
+import io
 import math
+import os
 from importlib import resources
 from pathlib import Path
 
@@ -31,9 +33,10 @@ import pandas as pd
 
 from .analysis import Z95, curve_rows, mean_ci, sample_sd, timer_hours, timer_table
 from .defaults import MOWER_SPEED
-from .files import read_table, staged_files
+from .files import staged_files
 from .maps import read_map
 from .strategies import STRATEGIES
+from .user_files import read_user_bytes
 
 __all__ = ["ReportError", "build_report", "REQUIRED_TABLES", "SCHEMAS"]
 
@@ -68,6 +71,7 @@ ASSUMED_GROWTH_MM_PER_DAY = 5.0  # [mm/day] an assumption, in the busiest weeks 
 HUSQVARNA = ("Automower 310", "Automower 315")  # the timer tables compared with (lawnsim.analysis.TIMER_TABLES)
 HUSQVARNA_BRACKET = (500, 750)  # [m²] the table's areas around small_house's
 TUNED_ON_M2 = 500  # [m²] the calibration lawn notebook 08 tunes the 310's speed on
+MAX_TABLE_BYTES = 256 * 2**20  # [bytes] the largest table read; data/'s largest is about 0.5 MB
 REAL_GARDEN = "real_garden.toml"  # the garden drawn as outlines (notebook 10), in maps/
 
 
@@ -264,16 +268,19 @@ def _pm(value: float, half: float, digits: int = 2, sign: bool = False) -> str:
 
 def _read(path: Path) -> pd.DataFrame:
     """Read one table (CSV or Parquet) and check it against its schema (:data:`SCHEMAS`)."""
-    if not path.is_file():
+    if not os.path.lexists(path):
         raise ReportError(f"{path}: missing (run `make notebooks` to write the tables)")
+    data = io.BytesIO(read_user_bytes(path, what="table", limit=MAX_TABLE_BYTES, error=ReportError))
     if path.suffix == ".parquet":
         try:
-            frame = read_table(path)
+            import pyarrow.parquet as pq
+
+            frame = pq.read_table(data).to_pandas()
         except (OSError, ValueError) as err:  # not Parquet, or cut short (pyarrow: ArrowInvalid, a ValueError)
             raise ReportError(f"{path}: not a readable Parquet table ({' '.join(str(err).split())})") from None
     else:
         try:
-            frame = pd.read_csv(path, skip_blank_lines=False)  # so that row i is line i + 2 of the file
+            frame = pd.read_csv(data, skip_blank_lines=False)  # so that row i is line i + 2 of the file
         except (pd.errors.ParserError, UnicodeDecodeError, pd.errors.EmptyDataError) as err:
             raise ReportError(f"{path}: not a readable CSV table ({' '.join(str(err).split())})") from None
         filled = np.flatnonzero(frame.notna().any(axis=1).to_numpy())

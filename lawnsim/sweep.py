@@ -75,11 +75,12 @@ from .battery import Battery
 from .experiments import DEFAULT_LEVELS, level_column, run_many
 from .files import atomic_write, read_table
 from .maps import GroundMap, MapError, read_map
-from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, option_columns
+from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, option_columns, shown
 from .progress import progress_bar
 from .seeds import SEED_LIMIT, run_seeds
 from .strategies import STRATEGIES
 from .units import DurationError, parse_duration
+from .user_files import read_user_text
 
 __all__ = [
     "SweepError",
@@ -115,6 +116,8 @@ POINT_COLUMNS = (
 _RUN_MANY_DEFAULTS = {
     name: p.default for name, p in inspect.signature(run_many).parameters.items() if name in RUN_OPTIONS
 }
+# the result columns of the runs and curves tables (beside the map, the point's options and its variant labels)
+RESULT_COLUMNS = ("point", "master_seed", "run", "seed", "time_s", "coverage", "cut_pixels", "motion")
 _TASK_FILE = re.compile(r"^p(\d+)-r(\d+)-(\d+)\.parquet$")
 
 
@@ -238,8 +241,12 @@ def build_spec(
                                          "its label (or leaves it out)")
                 for label, opts in axes[-1][1]:
                     opts[axis] = _option(axis, label, f"grid.{axis}.{label}")
-            elif axis in ("point", "run", "seed", "master_seed", "coverage", "cut_pixels", "time_s"):
-                raise SweepSpecError(f"grid.{axis}: a variant axis cannot be named like a table column")
+            elif axis in (*RESULT_COLUMNS, *map(level_column, levels)):
+                raise SweepSpecError(f"grid.{axis}: a variant axis cannot be named like a table column "
+                                     f"({', '.join((*RESULT_COLUMNS, *map(level_column, levels)))})")
+            elif axis in OPTION_COLUMNS or axis in RUN_OPTIONS:
+                raise SweepSpecError(f"grid.{axis}: a variant axis named like an option would hide that option's "
+                                     f"column; give the option a list of values, or name the axis otherwise")
             else:
                 variant_axes.append(axis)
         elif axis not in POINT_COLUMNS and axis not in ("battery", "checkpoints_s"):
@@ -277,6 +284,9 @@ def build_spec(
 def _maps(maps) -> dict:
     if isinstance(maps, GroundMap):
         maps = [maps]
+    if isinstance(maps, (str, bytes, os.PathLike)):  # not taken apart character by character
+        raise SweepSpecError(f"maps: {os.fsdecode(maps)!r} is a path, not a map; "
+                             f"read it first: lawnsim.read_map({os.fsdecode(maps)!r})")
     if isinstance(maps, dict):
         items = list(maps.items())
     else:
@@ -285,8 +295,12 @@ def _maps(maps) -> dict:
         raise SweepSpecError("maps: give at least one map")
     grounds = {}
     for name, ground in items:
+        if isinstance(ground, (str, os.PathLike)):
+            raise SweepSpecError(f"maps: {os.fspath(ground)!r} is a path, not a map; "
+                                 f"read it first: lawnsim.read_map({os.fspath(ground)!r})")
         if not isinstance(ground, GroundMap):
-            raise SweepSpecError(f"maps: {name!r} is not a GroundMap (read one with lawnsim.read_map)")
+            raise SweepSpecError(f"maps: {name!r} is not a GroundMap (read one with lawnsim.read_map), "
+                                 f"got a {type(ground).__name__}")
         if not isinstance(name, str) or not name:
             raise SweepSpecError(f"maps: map names must be non-empty strings, got {name!r}")
         if name in grounds:
@@ -419,7 +433,7 @@ def _number(value, where: str, low: float, strict: bool = False) -> float:
         raise SweepSpecError(f"{where}: expected a number, got {value!r}")
     value = float(value)
     if not math.isfinite(value) or value < low or (strict and value == low):
-        raise SweepSpecError(f"{where}: must be {'>' if strict else '>='} {low:g} and finite, got {value:g}")
+        raise SweepSpecError(f"{where}: must be {'>' if strict else '>='} {low:g} and finite, got {shown(value)}")
     return value
 
 
@@ -439,7 +453,11 @@ def _levels(levels) -> tuple:
     except TypeError:
         raise SweepSpecError(f"levels: expected a list of coverage levels, got {levels!r}") from None
     if any(level > 1 for level in values):
-        raise SweepSpecError(f"levels: coverage levels lie in [0, 1], got {max(values):g}")
+        raise SweepSpecError(f"levels: coverage levels lie in [0, 1], got {shown(max(values))}")
+    for low, high in zip(values, values[1:]):
+        if level_column(low) == level_column(high):  # the table could not hold both (nor be read back)
+            raise SweepSpecError(f"levels: {shown(low)} and {shown(high)} would both be the column "
+                                 f"{level_column(low)}; give levels that differ in their first 6 digits")
     return tuple(values)
 
 
@@ -490,6 +508,7 @@ def _digest(canonical: dict) -> str:
 # SPEC.toml
 
 
+MAX_SPEC_BYTES = 4 * 2**20  # a sweep spec file [bytes]: a hand-written spec is a few kB
 TOML_KEYS = ("runs", "seed", "duration", "checkpoints", "levels", "seed_strides", "maps", "options", "grid")
 _TOML_OPTION_NAMES = {"duration": "duration_s", "checkpoints": "checkpoints_s"}  # TOML name -> API name
 
@@ -504,10 +523,7 @@ def load_spec(path: str | os.PathLike) -> SweepSpec:
     import tomllib
 
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise SweepSpecError(f"{path}: cannot read the spec: {err.strerror}") from None
+    text = read_user_text(path, what="sweep spec", limit=MAX_SPEC_BYTES, error=SweepSpecError)
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:

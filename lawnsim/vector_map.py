@@ -75,6 +75,7 @@ import shapely
 from .ground import GroundMap, MapError, check_cell_size, check_cells
 from .map_files import decode_text, read_map_bytes
 from .map_readers import MapReader
+from .options import shown
 
 __all__ = ["DEFAULT_CELL_SIZE", "READER", "Feature", "Garden", "parse_garden", "read_garden", "read_toml_map"]
 
@@ -430,7 +431,7 @@ def _feature(kind: str, index: int, table: dict, lines: _Lines, fail) -> Feature
             angles[key] = float(table[key])
         sweep = angles["to_deg"] - angles["from_deg"]
         if sweep == 0 or abs(sweep) > 360:
-            raise bad(f"to_deg - from_deg must be non-zero and at most 360 degrees, got {sweep:g}", "to_deg")
+            raise bad(f"to_deg - from_deg must be non-zero and at most 360 degrees, got {shown(sweep)}", "to_deg")
         geometry = _annular_sector(centre, radius, width, angles["from_deg"], angles["to_deg"])
     if geometry.is_empty or not geometry.is_valid:
         raise bad(_invalid(geometry))

@@ -1,0 +1,116 @@
+"""Hardening, second round (issue 22): the sweep, growth and report surfaces, class by class.
+
+Class 2 (one file gate) is tests/test_user_files.py. Each case here asserts the
+exception class and a one-line message that names what the caller typed; the CLI
+cases the exit status 2 and that nothing was written.
+"""
+
+from pathlib import Path
+
+import pytest
+
+import lawnsim
+from lawnsim import growth, sweep
+from lawnsim.options import shown
+
+ROOT = Path(__file__).resolve().parent.parent
+MAPS = ROOT / "maps"
+
+
+@pytest.fixture(scope="module")
+def simple():
+    return lawnsim.read_map(MAPS / "simple.csv")
+
+
+def one_line(error) -> str:
+    message = str(error.value)
+    assert "\n" not in message, message
+    return message
+
+
+# -- class 5: tables that could not be read back ---------------------------------------------------
+
+SPEC_REFUSED = [
+    (dict(levels=(0.99, 0.9900000001)),
+     "levels: 0.99 and 0.9900000001 would both be the column time_to_99_s"),
+    (dict(levels=(0.5, 0.5000000001, 0.9)), "levels: 0.5 and 0.5000000001 would both be the column time_to_50_s"),
+    (dict(grid={"coverage": {"a": {"dt": 0.1}, "b": {"dt": 0.2}}}),
+     "grid.coverage: a variant axis cannot be named like a table column"),
+    (dict(grid={"time_to_90_s": {"a": {"dt": 0.1}}}, levels=(0.9,)),
+     "grid.time_to_90_s: a variant axis cannot be named like a table column"),
+    (dict(grid={"seed": {"a": {"dt": 0.1}}}), "grid.seed: a variant axis cannot be named like a table column"),
+    (dict(grid={"body_radius": {"small": {"dt": 0.1}, "big": {"dt": 0.2}}}),
+     "grid.body_radius: a variant axis named like an option would hide that option's column"),
+    (dict(grid={"heading_noise_rad_per_sqrt_m": {"a": {"dt": 0.1}}}),
+     "grid.heading_noise_rad_per_sqrt_m: a variant axis named like an option would hide"),
+    (dict(grid={"edge_every": {"a": {"dt": 0.1}}}), "grid.edge_every: a variant axis named like an option"),
+]
+
+
+@pytest.mark.parametrize(("keywords", "message"), SPEC_REFUSED, ids=[m[:40] for _, m in SPEC_REFUSED])
+def test_a_spec_whose_tables_could_not_be_read_back_is_refused(simple, keywords, message):
+    with pytest.raises(sweep.SweepSpecError) as caught:
+        sweep.build_spec(simple, 60.0, runs=2, seed=1, **keywords)
+    assert message in one_line(caught)
+
+
+def test_levels_that_name_different_columns_are_fine(simple):
+    spec = sweep.build_spec(simple, 60.0, runs=2, seed=1, levels=(0.99, 0.991, 0.5))
+    assert spec.levels == (0.5, 0.99, 0.991)
+
+
+def test_a_variant_axis_with_its_own_name_still_works(simple):
+    spec = sweep.build_spec(simple, 60.0, runs=2, seed=1, grid={"model": {"a": {"dt": 0.1}, "b": {"dt": 0.2}}})
+    assert len(spec.points) == 2 and "model" in spec.label_columns
+
+
+def test_the_spec_file_names_the_same_problems(tmp_path):
+    spec = tmp_path / "spec.toml"
+    spec.write_text(f'runs = 2\nseed = 1\nduration = "1 min"\nlevels = [0.99, 0.9900000001]\n'
+                    f'[maps]\nsimple = "{MAPS / "simple.csv"}"\n')
+    with pytest.raises(sweep.SweepSpecError) as caught:
+        sweep.load_spec(spec)
+    assert "0.99 and 0.9900000001 would both be the column time_to_99_s" in one_line(caught)
+
+
+# -- class 10: messages ----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("maps", ["maps/simple.csv", Path("maps/simple.csv"), ["maps/simple.csv"]],
+                         ids=["str", "Path", "list of str"])
+def test_a_map_path_given_to_sweep_run_is_named_not_taken_apart(maps):
+    with pytest.raises(sweep.SweepSpecError) as caught:
+        sweep.build_spec(maps, 60.0, runs=2, seed=1)
+    assert one_line(caught) == ("maps: 'maps/simple.csv' is a path, not a map; "
+                                "read it first: lawnsim.read_map('maps/simple.csv')")
+
+
+@pytest.mark.parametrize("day", ["monkey", "sunshine", "fridge", "tues day", "mo"])
+def test_a_word_that_starts_like_a_weekday_is_not_one(day):
+    with pytest.raises(ValueError) as caught:
+        growth.Schedule(5, days=day)
+    assert f"{day!r} is not a weekday" in one_line(caught)
+
+
+@pytest.mark.parametrize(("days", "numbers"), [("monday", (0,)), ("Tues-Thursday", (1, 2, 3)), ("wed,FRI", (2, 4)),
+                                              ("sund", (6,))])
+def test_weekdays_may_be_written_out(days, numbers):
+    assert growth.Schedule(5, days=days).days == numbers
+
+
+@pytest.mark.parametrize(("call", "message"), [
+    (lambda: growth.Schedule(24.0000001), "hours_per_day must be <= 24, got 24.0000001"),
+    (lambda: growth.Schedule(5, start_hour=24.000000001), "start_hour must be < 24, got 24.000000001"),
+    (lambda: growth.Grass(cutting_height_mm=30, max_height_mm=150, start_height_mm=150.00000001),
+     "got 150.00000001"),
+], ids=["hours", "start", "start height"])
+def test_a_bad_value_is_shown_as_given_not_rounded_into_a_good_one(call, message):
+    with pytest.raises(ValueError) as caught:
+        call()
+    assert message in one_line(caught)
+
+
+def test_shown_never_rounds_and_never_shows_numpy_reprs():
+    import numpy as np
+
+    assert shown(24.0000001) == "24.0000001" and shown(np.float64(24.0000001)) == "24.0000001"
+    assert shown(20.0) == "20" and shown(1e300) == "1e+300" and shown(3) == "3"
