@@ -72,12 +72,14 @@ from pathlib import Path
 import numpy as np
 
 from .battery import Battery
+from .defaults import MAX_STEPS
 from .experiments import DEFAULT_LEVELS, level_column, run_many
 from .files import atomic_write, read_table
+from .inputs import MemoryLimitError, check_memory
 from .maps import GroundMap, MapError, read_map
 from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, option_columns, shown
 from .progress import progress_bar
-from .seeds import SEED_LIMIT, run_seeds
+from .seeds import MAX_RUNS, SEED_LIMIT, run_seeds
 from .strategies import STRATEGIES
 from .units import DurationError, parse_duration
 from .user_files import read_user_text
@@ -118,6 +120,11 @@ _RUN_MANY_DEFAULTS = {
 }
 # the result columns of the runs and curves tables (beside the map, the point's options and its variant labels)
 RESULT_COLUMNS = ("point", "master_seed", "run", "seed", "time_s", "coverage", "cut_pixels", "motion")
+MAX_POINTS = 100_000  # points a sweep (notebook 02's sweep has 20): a grid past it is refused before it is built
+MAX_CHECKPOINTS = 100_000  # checkpoints a point (a day every second is 86,401)
+# bytes a row of a table takes while the tables are written (its columns, as pandas and then pyarrow hold them: 3
+# copies of about 8 bytes a column), for the job-size check
+TABLE_ROW_BYTES = {"runs": 3 * 8 * 12, "curves": 3 * 8 * 5}
 _TASK_FILE = re.compile(r"^p(\d+)-r(\d+)-(\d+)\.parquet$")
 
 
@@ -232,6 +239,8 @@ def build_spec(
     axes = [("map", [(name, _options(map_options.get(name, {}), f"map_options.{name}")) for name in grounds])]
     variant_axes, extra_columns = [], []
     for axis, values in dict(grid or {}).items():
+        if hasattr(values, "__len__") and len(values) > MAX_POINTS:  # before its options are checked one by one
+            raise SweepSpecError(f"grid.{axis}: {len(values):,} values; the limit is {MAX_POINTS:,} points a sweep")
         axes.append((axis, _axis(axis, values)))
         if isinstance(values, dict):
             if axis in POINT_COLUMNS:  # e.g. strategy = {random = {...}, spiral = {dt = 0.1}}: its column says it
@@ -254,6 +263,7 @@ def build_spec(
         elif axis == "checkpoints_s":
             raise SweepSpecError("grid.checkpoints_s: vary checkpoints through a variant axis, not a list")
     strides = _strides(seed_strides, axes)
+    _check_point_count(axes)
 
     points = []
     for k, combo in enumerate(itertools.product(*(range(len(values)) for _, values in axes))):
@@ -278,6 +288,7 @@ def build_spec(
     bad = next((p for p in points if not 0 <= p.master_seed < SEED_LIMIT), None)
     if bad is not None:
         raise SweepSpecError(f"seed: point {bad.index} would get master seed {bad.master_seed}, outside [0, 2**32)")
+    _check_job_size(points, levels)
     return SweepSpec(grounds, tuple(points), levels, ("map", *variant_axes, *extra_columns))
 
 
@@ -403,14 +414,57 @@ def _point(k: int, grounds: dict, labels: dict, merged: dict, master) -> Point:
         if checkpoints and checkpoints[0] == "every":
             _, every, until = checkpoints
             last = duration if until is None else min(until, duration)
-            times = {i * every for i in range(int(math.floor(last / every + 1e-9)) + 1)}
+            count = math.floor(last / every + 1e-9) + 1
+            if count > MAX_CHECKPOINTS:
+                raise SweepSpecError(f"point {k} ({name}): checkpoints every {shown(every)} s until {shown(last)} s "
+                                     f"are {count:,} checkpoints; the limit is {MAX_CHECKPOINTS:,} a point")
+            times = {i * every for i in range(count)}
         else:
             late = [t for t in checkpoints if t > duration]
             if late:
                 raise SweepSpecError(f"point {k} ({name}): checkpoint {late[0]:g} s is after the end, {duration:g} s")
             times = set(checkpoints)
+            if len(times) > MAX_CHECKPOINTS:
+                raise SweepSpecError(f"point {k} ({name}): {len(times):,} checkpoints; the limit is "
+                                     f"{MAX_CHECKPOINTS:,} a point")
         checkpoints = tuple(sorted(times | {duration}))
     return Point(k, labels["map"], labels, options, duration, checkpoints, merged["runs"], master)
+
+
+def _check_point_count(axes) -> None:
+    """Refuse a grid of more than :data:`MAX_POINTS` points before any point is built."""
+    sizes = [len(values) for _, values in axes]
+    total = math.prod(sizes)
+    if total > MAX_POINTS:
+        shape = " x ".join(f"{n:,} {axis}" for (axis, _), n in zip(axes, sizes))
+        raise SweepSpecError(f"grid: {shape} is {total:,} points; the limit is {MAX_POINTS:,} points a sweep")
+
+
+def _check_job_size(points, levels) -> None:
+    """Refuse, before anything runs, a sweep whose runs or tables exceed what ``run_many`` would allow.
+
+    Each point's runs are at most :data:`lawnsim.seeds.MAX_RUNS` (run_many's limit), each run at most
+    ``MAX_STEPS`` steps (checked by the kernels' input checks, here for every point at once), and the two
+    tables (``runs``: a row a run, ``curves``: a row a run and checkpoint), held in memory while they are
+    written, within :func:`lawnsim.inputs.memory_limit_bytes` (``LAWNSIM_MAX_MEMORY_GB``).
+    """
+    for p in points:
+        if p.runs > MAX_RUNS:
+            raise SweepSpecError(f"runs: point {p.index} asks for {p.runs:,} runs; the limit is {MAX_RUNS:,} a "
+                                 "point, as for run_many (split the point into seeds, or give fewer runs)")
+        dt = p.options.get("dt")
+        if dt is not None and p.duration_s / dt > MAX_STEPS + 0.5:
+            raise SweepSpecError(f"point {p.index}: duration {shown(p.duration_s)} s at dt {shown(dt)} s is "
+                                 f"{p.duration_s / dt:.3g} steps a run; the limit is {MAX_STEPS:,} (use a larger dt)")
+    run_rows = sum(p.runs for p in points)
+    curve_rows = sum(p.runs * len(p.checkpoints_s) for p in points if p.checkpoints_s is not None)
+    needs = {"the runs table": run_rows * TABLE_ROW_BYTES["runs"] + run_rows * 8 * len(levels),
+             "the curves table": curve_rows * TABLE_ROW_BYTES["curves"]}
+    try:
+        check_memory(needs, f"{run_rows:,} runs and {curve_rows:,} curve rows are too many; "
+                            "give fewer runs, points or checkpoints")
+    except MemoryLimitError as err:
+        raise SweepSpecError(str(err).replace("this run needs", "this sweep's tables need", 1)) from None
 
 
 def _strides(seed_strides, axes) -> list[int]:

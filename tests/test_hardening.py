@@ -114,3 +114,54 @@ def test_shown_never_rounds_and_never_shows_numpy_reprs():
 
     assert shown(24.0000001) == "24.0000001" and shown(np.float64(24.0000001)) == "24.0000001"
     assert shown(20.0) == "20" and shown(1e300) == "1e+300" and shown(3) == "3"
+
+
+# -- class 3: a sweep's size is checked before any work ---------------------------------------------
+
+JOB_REFUSED = [
+    (dict(grid={"dt": [0.1 + 1e-6 * i for i in range(200)], "n": list(range(1, 201)),
+                "v": [0.1 + 1e-3 * i for i in range(200)]}),
+     "grid: 1 map x 200 dt x 200 n x 200 v is 8,000,000 points; the limit is 100,000 points a sweep"),
+    (dict(grid={"n": list(range(1, 200_002))}), "grid.n: 200,001 values; the limit is 100,000 points a sweep"),
+    (dict(checkpoints_s={"every": 1e-6}), "checkpoints every 1e-06 s until 86400 s are 86,400,000,001 checkpoints"),
+    (dict(checkpoints_s=[t * 0.5 for t in range(100_001)]), "100,001 checkpoints; the limit is 100,000 a point"),
+    (dict(runs=2_000_000), "runs: point 0 asks for 2,000,000 runs; the limit is 1,000,000 a point, as for run_many"),
+    (dict(runs=900_000, checkpoints_s={"every": 60}), "this sweep's tables need 145 GiB (the curves table 145 GiB)"),
+    (dict(dt=1e-6), "duration 86400 s at dt 1e-06 s is 8.64e+10 steps a run; the limit is 2,147,483,646"),
+]
+
+
+@pytest.mark.parametrize(("keywords", "message"), JOB_REFUSED, ids=[m[:40] for _, m in JOB_REFUSED])
+def test_a_sweep_too_large_to_run_is_refused_before_anything_runs(simple, monkeypatch, keywords, message):
+    import time
+
+    monkeypatch.setenv("LAWNSIM_MAX_MEMORY_GB", "12")  # the same limit on every machine
+    keywords = {"runs": 2, **keywords}
+    started = time.perf_counter()
+    with pytest.raises(sweep.SweepSpecError) as caught:
+        sweep.build_spec(simple, 86400.0, seed=1, **keywords)
+    assert message in one_line(caught)
+    assert time.perf_counter() - started < 2.0  # was 141 s of building an 8-million-point grid, then out of memory
+
+
+def test_the_table_memory_check_counts_rows_against_the_limit(simple, monkeypatch):
+    """The same sweep passes under a larger limit: the check counts, it does not refuse every large sweep."""
+    monkeypatch.setenv("LAWNSIM_MAX_MEMORY_GB", "200")
+    spec = sweep.build_spec(simple, 86400.0, seed=1, runs=900_000, checkpoints_s={"every": 60})
+    assert len(spec.points[0].checkpoints_s) == 1441
+
+
+def test_a_spec_file_too_large_to_run_fails_at_once_and_writes_nothing(tmp_path, capsys):
+    import time
+
+    from lawnsim.cli import main
+
+    spec = tmp_path / "spec.toml"
+    spec.write_text(f'runs = 2000000\nseed = 1\nduration = "1 min"\n[maps]\nsimple = "{MAPS / "simple.csv"}"\n')
+    out = tmp_path / "out"
+    started = time.perf_counter()
+    assert main(["sweep", str(spec), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("lawnsim: error: ") and err.count("\n") == 1
+    assert "2,000,000 runs; the limit is 1,000,000 a point" in err
+    assert time.perf_counter() - started < 5.0 and not out.exists()
