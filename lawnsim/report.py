@@ -139,6 +139,37 @@ SCHEMAS = {
     "real_garden_runs.parquet": {"experiment": TEXT, "map": TEXT, "run": WHOLE},
 }
 OPTIONAL_COLUMNS = {"cutting_width.csv": {"a": OPTIONAL}}  # used when present
+
+# The range of every number the report reads (issue 22, class 8: a coverage of 2.7 must not become "the robot
+# cuts 270 %"). By column name: every number is >= 0 but an effect (a difference, signed); these are bounded above
+# or strictly positive. Coverage is a fraction in the sweeps' tables and in percent in notebook 08's summaries.
+FRACTION = (0.0, 1.0)
+PERCENT = (0.0, 100.0)
+HOURS_A_DAY = (0.0, 24.0)
+UPPER_BOUNDS = {
+    **dict.fromkeys(("coverage", "coverage_2h_mean", "coverage_2h_sd", "coverage_2h_ci95", "ceiling", "level",
+                     "share", "share_of_cuttable", "cuttable_share", "efficiency", "boustrophedon_efficiency"),
+                    FRACTION),
+    **dict.fromkeys(("hours_per_day", "hours_mean", "ci95_low", "ci95_high", "hours_q05", "hours_q95",
+                     "rule_99pc_2days_h", "husqvarna_310_h", "husqvarna_315_h", "husqvarna_hours_per_day",
+                     "gardena_city_500_max_h", "mcculloch_500_max_h"), HOURS_A_DAY),
+}
+PERCENT_COLUMNS = {  # tables whose coverage columns are in percent
+    "realism_effects.csv": ("coverage_2h", "coverage_2h_ci95"),
+    "realism_calibration.csv": ("coverage", "coverage_ci95", "sportelli"),
+}
+POSITIVE = ("dt", "v", "n", "runs", "duration_s", "length_m", "width_formula_m", "swath_m", "cutting_width",
+            "lawn_m2", "lawn_area_m2", "area_m2", "cell_size_m", "cutting_height_mm", "resolution_h")
+
+
+def value_range(table: str, column: str) -> tuple[float, float, bool]:
+    """``(low, high, low_open)``: the values a number in ``column`` of ``table`` may take."""
+    if "effect" in column and not column.endswith("_ci95"):
+        return -math.inf, math.inf, False
+    if column in PERCENT_COLUMNS.get(table, ()):
+        return (*PERCENT, False)
+    low, high = UPPER_BOUNDS.get(column, (0.0, math.inf))
+    return low, high, column in POSITIVE
 # The order the report reads the rows of the per-run tables in, whatever order their files hold them in:
 # groups (models, strategies, time steps) appear in its tables, sentences and figures in this order.
 ORDER = {
@@ -312,6 +343,12 @@ def _checked(frame: pd.DataFrame, path: Path, schema: dict) -> pd.DataFrame:
             _first_bad(path, column, raw, np.isinf(values.to_numpy()), "is not a finite number")
         if kind == TIME:
             _first_bad(path, column, raw, (values == -np.inf).to_numpy(), "is not a time (a number, or inf)")
+        low, high, open_low = value_range(path.name, column)
+        known = values.to_numpy()
+        outside = (known <= low if open_low else known < low) | ((known > high) & (known != np.inf))
+        _first_bad(path, column, raw, outside & ~np.isnan(known),
+                   f"is outside {'(' if open_low else '['}{low:g}, {high:g}]" + (" (a percentage)" if high == 100
+                   else " (a fraction)" if high == 1 else " (hours a day)" if high == 24 else ""))
         if kind == WHOLE:
             _first_bad(path, column, raw, (values != np.round(values)).to_numpy(), "is not a whole number")
             frame[column] = values.astype(np.int64)

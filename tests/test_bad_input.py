@@ -22,6 +22,7 @@ import pytest
 import lawnsim
 from lawnsim import Battery, compare_strategies, run_many, run_seeds, simulate
 from lawnsim.cli import main
+from tests_support import spoil as _spoil
 
 ROOT = Path(__file__).resolve().parent.parent
 MAPS = ROOT / "maps"
@@ -301,27 +302,6 @@ def test_report_interrupted_while_drawing_leaves_the_old_report(capsys, monkeypa
     assert capsys.readouterr().err == "lawnsim: interrupted\n"
     assert len(calls) == 3
     assert _files(out) == before
-
-
-def _spoil(path, row, column, value):
-    """Put ``value`` into row ``row`` (from 0) of a table: in a CSV file as text; in a Parquet file
-    typed (None: an empty cell; a string turns the column into text, a float into floats)."""
-    import pandas as pd
-
-    from lawnsim.files import read_table
-
-    if path.suffix == ".csv":
-        frame = pd.read_csv(path, dtype=str, keep_default_na=False)
-        frame.loc[row, column] = value
-        frame.to_csv(path, index=False)
-        return
-    frame = read_table(path)
-    if isinstance(value, str):
-        frame[column] = frame[column].astype(str)
-    elif isinstance(value, float):
-        frame[column] = frame[column].astype(float)
-    frame.loc[row, column] = value
-    frame.to_parquet(path, index=False)
 
 
 @pytest.mark.parametrize(

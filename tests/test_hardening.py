@@ -165,3 +165,49 @@ def test_a_spec_file_too_large_to_run_fails_at_once_and_writes_nothing(tmp_path,
     assert err.startswith("lawnsim: error: ") and err.count("\n") == 1
     assert "2,000,000 runs; the limit is 1,000,000 a point" in err
     assert time.perf_counter() - started < 5.0 and not out.exists()
+
+
+# -- class 8: the report refuses impossible values -------------------------------------------------
+
+IMPOSSIBLE = [  # (table, column, row, value, the message's end)
+    ("my_map_summary.csv", "coverage_2h_mean", 0, "3.2", "column coverage_2h_mean: '3.2' is outside [0, 1] "
+                                                         "(a fraction)"),
+    ("workload_curves.parquet", "coverage", 20, 2.7, "column coverage: '2.7' is outside [0, 1] (a fraction)"),
+    ("realism_effects.csv", "coverage_2h", 1, "270.2", "column coverage_2h: '270.2' is outside [0, 100] "
+                                                       "(a percentage)"),
+    ("cutting_width.csv", "width_mean_m", 3, "-0.5", "column width_mean_m: '-0.5' is outside [0, inf]"),
+    ("cutting_width.csv", "dt", 0, "0.0", "column dt: '0.0' is outside (0, inf]"),
+    ("strategy_summary.csv", "time_to_99_mean_s", 2, "-5.0", "column time_to_99_mean_s: '-5.0' is outside [0, inf]"),
+    ("growth_workload.csv", "hours_mean", 0, "25.5", "column hours_mean: '25.5' is outside [0, 24] (hours a day)"),
+    ("growth_preset.csv", "share_of_cuttable", 0, "1.5", "column share_of_cuttable: '1.5' is outside [0, 1] (a fraction)"),
+    ("realism_uncut.csv", "uncut_m2", 0, "-1.5", "column uncut_m2: '-1.5' is outside [0, inf]"),
+    ("real_garden_summary.csv", "lawn_m2", 0, "0.0", "column lawn_m2: '0.0' is outside (0, inf]"),
+]
+
+
+@pytest.mark.parametrize(("table", "column", "row", "value", "fragment"), IMPOSSIBLE,
+                         ids=[f"{t}:{c}" for t, c, *_ in IMPOSSIBLE])
+def test_the_report_names_an_impossible_value_and_writes_nothing(tmp_path, capsys, table, column, row, value,
+                                                                  fragment):
+    import shutil
+
+    from lawnsim.cli import main
+    from tests_support import spoil
+
+    data = tmp_path / "data"
+    shutil.copytree(ROOT / "data", data, ignore=shutil.ignore_patterns("*.md"))
+    spoil(data / table, row, column, value)
+    out = tmp_path / "report"
+    assert main(["report", "--data", str(data), "--maps", str(MAPS), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"lawnsim: error: {data / table}") and err.count("\n") == 1, err
+    assert err.rstrip("\n").endswith(fragment), err
+    assert not out.exists()
+
+
+def test_an_effect_may_be_negative_and_not_reached_is_a_time():
+    from lawnsim.report import value_range
+
+    assert value_range("realism_effects.csv", "t99_h_effect") == (-float("inf"), float("inf"), False)
+    assert value_range("realism_effects.csv", "t99_h_effect_ci95") == (0.0, float("inf"), False)
+    assert value_range("strategy_summary.csv", "time_to_99_mean_s")[:2] == (0.0, float("inf"))

@@ -86,3 +86,24 @@ def _float_column_differences(column, new: np.ndarray, old: np.ndarray, rtol: fl
 def _shown(value) -> str:
     """A table value as Python writes it (``0.1``, ``inf``, ``'small_house'``), not NumPy's ``np.float64(0.1)``."""
     return repr(value.item() if isinstance(value, np.generic) else value)
+
+
+def spoil(path, row, column, value):
+    """Put ``value`` into row ``row`` (from 0) of a table: in a CSV file as text; in a Parquet file
+    typed (None: an empty cell; a string turns the column into text, a float into floats)."""
+    import pandas as pd
+
+    from lawnsim.files import read_table
+
+    if path.suffix == ".csv":
+        frame = pd.read_csv(path, dtype=str, keep_default_na=False)
+        frame.loc[row, column] = value
+        frame.to_csv(path, index=False)
+        return
+    frame = read_table(path)
+    if isinstance(value, str):
+        frame[column] = frame[column].astype(str)
+    elif isinstance(value, float):
+        frame[column] = frame[column].astype(float)
+    frame.loc[row, column] = value
+    frame.to_parquet(path, index=False)
