@@ -1124,14 +1124,14 @@ def _dask_client(address: str, from_env: bool):
 
 def _dask_client_body(address: str, from_env: bool):
     where = f"${SCHEDULER_ENV}={address}" if from_env else f"--scheduler {address}"
+    from .sweep import connect
+
     try:
-        from distributed import Client
+        client = connect(address)
     except ImportError:
         raise UsageError(f"{where}: dask is not installed; pip install 'lawnsim[dask]'") from None
-    try:
-        client = Client(address)  # waits distributed.comm.timeouts.connect (dask config) for the scheduler
-    except (OSError, TimeoutError, ValueError) as err:
-        raise UsageError(f"{where}: cannot reach the scheduler: {_one_line(err)}") from None
+    except ValueError as err:  # unreachable, or not a dask scheduler (lawnsim.sweep.SchedulerError)
+        raise UsageError(f"{where}: {err}") from None
     try:
         yield client
     finally:

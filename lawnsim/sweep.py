@@ -1128,6 +1128,76 @@ class SweepResult:
         return self._curves
 
 
+class SchedulerError(ValueError):
+    """A scheduler address that cannot be used: unreachable, or not a dask scheduler."""
+
+
+CONNECT_TIMEOUT_S = 10.0  # [s] to reach a scheduler and hear its first bytes
+MAX_HANDSHAKE_BYTES = 64 * 2**20  # a dask scheduler's first message (its handshake) is a few hundred bytes
+
+
+def connect(address: str, *, timeout_s: float = CONNECT_TIMEOUT_S):
+    """A ``distributed.Client`` of the dask scheduler at ``address``, or one line saying why not.
+
+    Before dask connects, a plain socket checks that a dask scheduler answers at a
+    ``tcp://`` address: a scheduler sends its handshake as soon as a connection
+    opens, framed by its length (8 bytes). An HTTP server sends nothing (it waits
+    for a request), a server with a banner sends text whose first 8 bytes read as
+    an impossible length: both are refused within ``timeout_s`` instead of hanging
+    for minutes or reading "2.82 EiB". Other schemes (``tls://``, ``inproc://``)
+    go to dask directly, with the same timeout.
+
+    Raises
+    ------
+    SchedulerError
+        ``"cannot reach the scheduler: ..."`` or ``"not a dask scheduler: ..."``.
+    ImportError
+        dask.distributed is not installed (``pip install 'lawnsim[dask]'``).
+    """
+    from distributed import Client
+
+    _probe_scheduler(address, timeout_s)
+    try:
+        return Client(address, timeout=timeout_s)
+    except (OSError, TimeoutError, ValueError) as err:
+        raise SchedulerError(f"cannot reach the scheduler: {' '.join(str(err).split()) or type(err).__name__}") from None
+
+
+def _probe_scheduler(address: str, timeout_s: float) -> None:
+    import socket
+    import struct
+    from urllib.parse import urlsplit
+
+    scheme, _, rest = address.rpartition("://")
+    if scheme not in ("", "tcp"):
+        return
+    try:
+        parts = urlsplit(f"tcp://{rest}")
+        host, port = parts.hostname, parts.port
+    except ValueError as err:
+        raise SchedulerError(f"not a scheduler address (tcp://HOST:PORT): {err}") from None
+    if not host or port is None:
+        raise SchedulerError("not a scheduler address: give tcp://HOST:PORT, e.g. tcp://127.0.0.1:8786")
+    try:
+        with socket.create_connection((host, port), timeout=timeout_s) as sock:
+            sock.settimeout(timeout_s)
+            head = b""
+            while len(head) < 8:
+                chunk = sock.recv(8 - len(head))
+                if not chunk:
+                    raise SchedulerError(f"not a dask scheduler: {host}:{port} closed the connection "
+                                         f"after {len(head)} bytes")
+                head += chunk
+    except socket.timeout:
+        raise SchedulerError(f"not a dask scheduler: {host}:{port} accepted the connection but sent nothing in "
+                             f"{timeout_s:g} s (an HTTP server, or a server waiting for a request)") from None
+    except OSError as err:
+        raise SchedulerError(f"cannot reach the scheduler: {err.strerror or err}") from None
+    (size,) = struct.unpack("Q", head)
+    if not 0 < size <= MAX_HANDSHAKE_BYTES:
+        raise SchedulerError(f"not a dask scheduler: {host}:{port} answered {head!r}")
+
+
 def run(
     maps,
     duration_s: float | None = None,

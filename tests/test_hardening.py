@@ -211,3 +211,95 @@ def test_an_effect_may_be_negative_and_not_reached_is_a_time():
     assert value_range("realism_effects.csv", "t99_h_effect") == (-float("inf"), float("inf"), False)
     assert value_range("realism_effects.csv", "t99_h_effect_ci95") == (0.0, float("inf"), False)
     assert value_range("strategy_summary.csv", "time_to_99_mean_s")[:2] == (0.0, float("inf"))
+
+
+# -- class 7: a scheduler address that is not a dask scheduler -------------------------------------
+
+@pytest.fixture
+def fake_server():
+    """A TCP server on a free local port that, per connection, sends ``greeting`` (or nothing) and waits."""
+    import socket
+    import threading
+
+    servers = []
+
+    def start(greeting: bytes | None):
+        listener = socket.socket()
+        listener.bind(("127.0.0.1", 0))
+        listener.listen()
+        stop = threading.Event()
+
+        def serve():
+            listener.settimeout(0.1)
+            while not stop.is_set():
+                try:
+                    conn, _ = listener.accept()
+                except OSError:
+                    continue
+                if greeting:
+                    conn.sendall(greeting)
+                stop.wait(30)  # hold the connection open, as a real server would
+                conn.close()
+
+        thread = threading.Thread(target=serve, daemon=True)
+        thread.start()
+        servers.append((listener, stop, thread))
+        return f"tcp://127.0.0.1:{listener.getsockname()[1]}"
+
+    yield start
+    for listener, stop, thread in servers:
+        stop.set()
+        thread.join(5)
+        listener.close()
+
+
+@pytest.mark.parametrize(("greeting", "message"), [
+    (None, "accepted the connection but sent nothing in 2 s (an HTTP server, or a server waiting for a request)"),
+    (b"SSH-2.0-OpenSSH_9.2p1 Debian\r\n", "answered b'SSH-2.0-'"),
+    (b"220 smtp.example.org ESMTP\r\n", "answered b'220 smtp'"),
+    (b"\x00" * 8, "answered b'\\x00\\x00\\x00\\x00\\x00\\x00\\x00\\x00'"),
+], ids=["silent (HTTP)", "ssh banner", "smtp banner", "zero length"])
+def test_a_server_that_is_not_a_dask_scheduler_is_named_within_the_timeout(fake_server, greeting, message):
+    import time
+
+    pytest.importorskip("distributed")
+    address = fake_server(greeting)
+    started = time.perf_counter()
+    with pytest.raises(sweep.SchedulerError) as caught:
+        sweep.connect(address, timeout_s=2.0)
+    assert one_line(caught) == f"not a dask scheduler: {address[len('tcp://'):]} {message}"
+    assert time.perf_counter() - started < 4.0
+
+
+def test_the_cli_names_a_banner_server_in_one_line(fake_server, tmp_path, capsys, monkeypatch):
+    import time
+
+    pytest.importorskip("distributed")
+    from lawnsim.cli import main
+
+    spec = tmp_path / "spec.toml"
+    spec.write_text(f'runs = 2\nseed = 1\nduration = "1 min"\n[maps]\nsimple = "{MAPS / "simple.csv"}"\n')
+    address = fake_server(b"HTTP/1.1 400 Bad Request\r\n\r\n")
+    started = time.perf_counter()
+    assert main(["sweep", str(spec), "--out", str(tmp_path / "out"), "--scheduler", address]) == 2
+    err = capsys.readouterr().err
+    assert err == f"lawnsim: error: --scheduler {address}: not a dask scheduler: {address[6:]} answered b'HTTP/1.1'\n"
+    assert time.perf_counter() - started < 12.0 and not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("address", ["tcp://", "tcp://:8786", "tcp://host:port", "tcp://[::1"])
+def test_a_malformed_scheduler_address_is_one_line(address):
+    pytest.importorskip("distributed")
+    with pytest.raises(sweep.SchedulerError) as caught:
+        sweep.connect(address, timeout_s=1.0)
+    assert one_line(caught).startswith("not a scheduler address")
+
+
+def test_a_real_scheduler_passes_the_probe():
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=0, processes=False, dashboard_address=None) as cluster:
+        client = sweep.connect(cluster.scheduler_address, timeout_s=10.0)
+        try:
+            assert client.scheduler_info()["address"] == cluster.scheduler_address
+        finally:
+            client.close()
