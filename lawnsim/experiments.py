@@ -160,8 +160,10 @@ def run_many(
     pixels = rows * cols * params.pixels_per_cell**2
     path_rows = 2 * (rows * cols + 2) if model.battery is not None else 0
     check_memory({"the coverage maps of the runs in flight": _threads() * (pixels + 8 * lawn_pixels + 16 * path_rows),
-                  "the per-run results": runs * 8 * (len(times) + len(levels) + 4)},
-                 "use fewer runs per call, a smaller n or fewer threads")
+                  "the per-run results": runs * 8 * (len(times) + len(levels) + 4),
+                  # a row a run and checkpoint, about 17 + levels columns of 8 bytes, built twice (arrays, frame)
+                  "the result table": runs * len(times) * 2 * 8 * (TABLE_COLUMNS + len(levels))},
+                 "use fewer runs per call, fewer checkpoints, a smaller n or fewer threads")
     if model.body_radius > 0.0:
         _check_body_memory(ground, params, model, lawn_pixels)
     batch = _batch_kernel(ground, params, model, times, level_pixels, max_redraws)
@@ -299,6 +301,7 @@ def _shown(value) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+TABLE_COLUMNS = 17  # run_many's table: map ... cut_pixels (more with options off their defaults)
 MAX_CHUNK_STEPS = 5e6  # steps a thread per kernel call (tens of milliseconds): the progress bar moves between calls
 
 

@@ -303,3 +303,18 @@ def test_a_real_scheduler_passes_the_probe():
             assert client.scheduler_info()["address"] == cluster.scheduler_address
         finally:
             client.close()
+
+
+# -- class 9: the memory check counts the result table -----------------------------------------------
+
+def test_run_many_counts_its_table_before_running(simple, monkeypatch):
+    """20,000 runs x 1,441 checkpoints is a 28.8-million-row table (about 9 GiB): refused, not built."""
+    import time
+
+    monkeypatch.setenv("LAWNSIM_MAX_MEMORY_GB", "2")
+    started = time.perf_counter()
+    with pytest.raises(lawnsim.MemoryLimitError) as caught:
+        lawnsim.run_many(simple, 86400, runs=20_000, seed=1, checkpoints_s=range(0, 86401, 60), progress=False)
+    assert "(the result table 9.02 GiB), more than the 2 GiB it may use" in one_line(caught)
+    assert "fewer checkpoints" in str(caught.value)
+    assert time.perf_counter() - started < 10.0  # the check, not the runs (kernels may load from the cache)
