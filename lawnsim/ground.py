@@ -91,8 +91,14 @@ class GroundMap:
         free.setflags(write=False)
         object.__setattr__(self, "free", free)
         object.__setattr__(self, "cell_size", check_cell_size(self.cell_size, self.source))
-        x, y = (float(v) for v in self.start)
+        try:
+            x, y = (float(v) for v in self.start)
+        except (TypeError, ValueError, OverflowError):
+            raise MapError(f"{self.source}: start must be a point (x, y) of two numbers of metres, "
+                           f"got {self.start!r:.60}") from None
         object.__setattr__(self, "start", (x, y))
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise MapError(f"{self.source}: start {self.start} is not a finite point")
         if not self.is_free(x, y):
             raise MapError(f"{self.source}: start {self.start} is not on a lawn square")
 
@@ -320,10 +326,21 @@ def check_cells(rows: int, cols: int, cell_size: float, source: str) -> None:
         raise MapError(f"{source}: cell size {cell_size:g} m leaves no cell in the map")
 
 
+MIN_CELL_SIZE = 1e-3  # [m] 1 mm: finer than any mower needs, and cell areas stay far from underflow
+MAX_CELL_SIZE = 1e3  # [m] 1 km: coarser than any garden, and areas stay far from overflow (1e160 m overflowed)
+
+
 def check_cell_size(cell, source: str) -> float:
-    """``cell`` as a float, or MapError unless it is a finite number of metres > 0."""
-    if isinstance(cell, bool) or not isinstance(cell, numbers.Real) or not math.isfinite(cell) or cell <= 0:
-        raise MapError(f"{source}: cell_size must be a finite number of metres > 0, got {cell!r}")
+    """``cell`` as a float, or MapError unless it is a number of metres in [MIN_CELL_SIZE, MAX_CELL_SIZE]."""
+    try:
+        ok = not isinstance(cell, bool) and isinstance(cell, numbers.Real) and MIN_CELL_SIZE <= cell <= MAX_CELL_SIZE
+    except OverflowError:  # an int too large to compare with a float
+        ok = False
+    if not ok:
+        from .options import shown
+
+        raise MapError(f"{source}: cell_size must be a number of metres in [{MIN_CELL_SIZE:g}, {MAX_CELL_SIZE:g}], "
+                       f"got {shown(cell)}")
     return float(cell)
 
 

@@ -450,7 +450,8 @@ def _check_job_size(points, levels) -> None:
     """
     for p in points:
         if p.runs > MAX_RUNS:
-            raise SweepSpecError(f"runs: point {p.index} asks for {p.runs:,} runs; the limit is {MAX_RUNS:,} a "
+            asked = f"{p.runs:,}" if p.runs < 10**15 else shown(p.runs)
+            raise SweepSpecError(f"runs: point {p.index} asks for {asked} runs; the limit is {MAX_RUNS:,} a "
                                  "point, as for run_many (split the point into seeds, or give fewer runs)")
         dt = p.options.get("dt")
         if dt is not None and p.duration_s / dt > MAX_STEPS + 0.5:
@@ -484,8 +485,11 @@ def _strides(seed_strides, axes) -> list[int]:
 
 def _number(value, where: str, low: float, strict: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise SweepSpecError(f"{where}: expected a number, got {value!r}")
-    value = float(value)
+        raise SweepSpecError(f"{where}: expected a number, got {shown(value)}")
+    try:
+        value = float(value)
+    except OverflowError:  # a 400-digit integer
+        raise SweepSpecError(f"{where}: must be finite, got {shown(value)}") from None
     if not math.isfinite(value) or value < low or (strict and value == low):
         raise SweepSpecError(f"{where}: must be {'>' if strict else '>='} {low:g} and finite, got {shown(value)}")
     return value
@@ -493,11 +497,11 @@ def _number(value, where: str, low: float, strict: bool = False) -> float:
 
 def _whole(value, where: str, low: int, high: int | None = None) -> int:
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise SweepSpecError(f"{where}: expected a whole number, got {value!r}")
+        raise SweepSpecError(f"{where}: expected a whole number, got {shown(value)}")
     value = int(value)
     if value < low or (high is not None and value > high):
         span = f">= {low}" if high is None else f"in [{low}, {high}]"
-        raise SweepSpecError(f"{where}: must be {span}, got {value}")
+        raise SweepSpecError(f"{where}: must be {span}, got {shown(value)}")
     return value
 
 
@@ -698,7 +702,10 @@ def _toml_time(value, keys) -> float:
     if isinstance(value, bool):
         raise _At(keys, f"expected a time (7200, \"2h\", \"30m\"), got {value!r}")
     if isinstance(value, numbers.Real):
-        return float(value)
+        try:
+            return float(value)
+        except OverflowError:  # a 400-digit integer
+            raise _At(keys, f"must be a finite time in seconds, got {shown(value)}") from None
     if isinstance(value, str):
         try:
             return parse_duration(value)

@@ -80,6 +80,7 @@ from .options import shown
 __all__ = ["DEFAULT_CELL_SIZE", "READER", "Feature", "Garden", "parse_garden", "read_garden", "read_toml_map"]
 
 DEFAULT_CELL_SIZE = 0.1
+MAX_COORDINATE = 1e6  # [m] a coordinate, radius or width in a garden: 1,000 km, far beyond any garden
 """Cell size [m] of a garden whose file gives none: resolves a 0.8 m passage into 8 cells."""
 
 FEATURE_KINDS = ("lawn", "obstacle")
@@ -390,7 +391,7 @@ def _feature(kind: str, index: int, table: dict, lines: _Lines, fail) -> Feature
     def positive(key: str) -> float:
         value = table[key]
         if not _is_number(value) or value <= 0:
-            raise bad(f"{key} must be a number of metres > 0, got {value!r}", key)
+            raise bad(f"{key} must be a number of metres in (0, {MAX_COORDINATE:g}], got {_short(value)}", key)
         return float(value)
 
     def points(key: str, least: int, value=None) -> list[tuple[float, float]]:
@@ -427,7 +428,7 @@ def _feature(kind: str, index: int, table: dict, lines: _Lines, fail) -> Feature
         angles = {}
         for key in ("from_deg", "to_deg"):
             if not _is_number(table[key]):
-                raise bad(f"{key} must be a number of degrees, got {table[key]!r}", key)
+                raise bad(f"{key} must be a number of degrees, got {_short(table[key])}", key)
             angles[key] = float(table[key])
         sweep = angles["to_deg"] - angles["from_deg"]
         if sweep == 0 or abs(sweep) > 360:
@@ -467,12 +468,18 @@ def _invalid(geometry) -> str:
 
 
 def _is_number(value) -> bool:
-    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+    """A finite number that a float can hold (a 400-digit integer is not one: OverflowError)."""
+    if not isinstance(value, numbers.Real) or isinstance(value, bool):
+        return False
+    try:
+        return math.isfinite(value) and abs(value) <= MAX_COORDINATE
+    except OverflowError:
+        return False
 
 
 def _point(value, bad) -> tuple[float, float]:
     if not (isinstance(value, list) and len(value) == 2 and all(_is_number(v) for v in value)):
-        raise bad(f"must be a point [x, y] of two numbers of metres, got {_short(value)}")
+        raise bad(f"must be a point [x, y] of two numbers of metres within ±{MAX_COORDINATE:g}, got {_short(value)}")
     return float(value[0]), float(value[1])
 
 

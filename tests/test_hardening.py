@@ -318,3 +318,76 @@ def test_run_many_counts_its_table_before_running(simple, monkeypatch):
     assert "(the result table 9.02 GiB), more than the 2 GiB it may use" in one_line(caught)
     assert "fewer checkpoints" in str(caught.value)
     assert time.perf_counter() - started < 10.0  # the check, not the runs (kernels may load from the cache)
+
+
+# -- class 1: extreme magnitudes never reach arithmetic that overflows -------------------------------
+
+BIG = 10**400
+
+
+@pytest.mark.parametrize("cell", [1e160, 1e-200, 1e-4, 1e4, BIG, float("inf")], ids=str)
+def test_a_cell_size_out_of_range_is_refused_naming_the_range(cell):
+    with pytest.raises(lawnsim.MapError) as caught:
+        lawnsim.read_map(MAPS / "simple.csv", cell_size=cell)
+    message = one_line(caught)
+    assert "cell_size must be a number of metres in [0.001, 1000], got " in message
+    assert len(message) < 300  # a 400-digit integer is shown cut short
+
+
+@pytest.mark.parametrize("cell", ["1e160", "1e-200"])
+def test_the_cli_refuses_an_extreme_cell_in_one_line(capsys, cell):
+    from lawnsim.cli import main
+
+    assert main(["simulate", str(MAPS / "simple.csv"), "--minutes", "1", "--cell", cell]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "must be a number of metres in [0.001, 1000]" in err, err
+
+
+@pytest.mark.parametrize("start", [(float("inf"), 0.0), (0.0, float("nan")), (1e308 * 10, 1.0), ("a", 1), (BIG, 0)],
+                         ids=["inf", "nan", "overflow", "text", "400 digits"])
+def test_a_start_that_is_not_a_finite_point_is_refused(start):
+    import numpy as np
+
+    with pytest.raises(lawnsim.MapError) as caught:
+        lawnsim.GroundMap(free=np.ones((3, 3), dtype=bool), start=start)
+    assert "start" in one_line(caught) and len(str(caught.value)) < 300
+
+
+GARDEN = '''name = "g"
+cell_size = 0.5
+start = [1, 1]
+
+[[lawn]]
+type = "polygon"
+points = [[0, 0], [{w}, 0], [{w}, 4], [0, 4]]
+'''
+
+
+@pytest.mark.parametrize(("width", "fragment"), [
+    (str(BIG), "points point 2 must be a point [x, y] of two numbers of metres within ±1e+06, got [1000000000"),
+    ("1e300", "points point 2 must be a point [x, y] of two numbers of metres within ±1e+06, got [1e+300, 0]"),
+    ("2e6", "points point 2 must be a point [x, y] of two numbers of metres within ±1e+06, got [2000000.0, 0]"),
+], ids=["400 digits", "1e300", "2e6 m"])
+def test_a_garden_with_numbers_past_what_a_map_holds_names_the_key(tmp_path, width, fragment):
+    path = tmp_path / "g.toml"
+    path.write_text(GARDEN.format(w=width))
+    with pytest.raises(lawnsim.MapError) as caught:
+        lawnsim.read_map(path)
+    message = one_line(caught)
+    assert message.startswith(f"{path}:") and fragment in message and len(message) < 300, message
+
+
+@pytest.mark.parametrize(("line", "fragment"), [
+    (f"duration = {BIG}", "duration: must be a finite time in seconds, got 100000000000...000000 (401 characters)"),
+    (f"seed = {BIG}", "seed: must be in [0, 4294967295], got 100000000000...000000 (401 characters)"),
+    (f"runs = {BIG}", "runs: point 0 asks for 100000000000...000000 (401 characters) runs; the limit is 1,000,000"),
+], ids=["duration", "seed", "runs"])
+def test_a_spec_with_a_400_digit_integer_names_the_key(tmp_path, line, fragment):
+    path = tmp_path / "spec.toml"
+    keys = {"runs": "runs = 2", "seed": "seed = 1", "duration": 'duration = "1 min"'}
+    keys[line.split(" ")[0]] = line
+    path.write_text("\n".join(keys.values()) + f'\n[maps]\nsimple = "{MAPS / "simple.csv"}"\n')
+    with pytest.raises(sweep.SweepSpecError) as caught:
+        sweep.load_spec(path)
+    message = one_line(caught)
+    assert fragment in message and len(message) < 300, message
