@@ -85,14 +85,17 @@ from .units import DurationError, parse_duration
 from .user_files import read_user_text
 
 __all__ = [
+    "SchedulerError",
     "SweepError",
     "SweepFolder",
     "SweepMismatchError",
     "SweepResult",
     "SweepSpec",
     "SweepSpecError",
+    "SweepWarning",
     "build_spec",
     "compute_task",
+    "connect",
     "execute",
     "load_spec",
     "plan_tasks",
@@ -126,6 +129,10 @@ MAX_CHECKPOINTS = 100_000  # checkpoints a point (a day every second is 86,401)
 # copies of about 8 bytes a column), for the job-size check
 TABLE_ROW_BYTES = {"runs": 3 * 8 * 12, "curves": 3 * 8 * 5}
 _TASK_FILE = re.compile(r"^p(\d+)-r(\d+)-(\d+)\.parquet$")
+
+
+class SweepWarning(UserWarning):
+    """A sweep folder held something that is not its own (a task file set aside): the sweep goes on."""
 
 
 class SweepSpecError(ValueError):
@@ -911,22 +918,61 @@ class SweepFolder:
             self._lock = None
 
     def done(self) -> dict:
-        """point -> finished (lo, hi) slices, from the task files (an unreadable one is removed)."""
-        import pyarrow.parquet as pq
+        """point -> finished (lo, hi) slices, from the task files that belong to this sweep.
 
+        A task file is kept only if it reads whole and says what it is: its name, the
+        point and runs its metadata names, the sweep's digest, and seeds that are this
+        point's. Any other (cut short by a crash, corrupt, copied in from another sweep)
+        is moved to ``rejected/`` (never deleted), named in a :class:`SweepWarning`, and
+        its runs are computed again.
+        """
         done = {}
-        for path in self.tasks.iterdir():
+        for path in sorted(self.tasks.iterdir()):
             match = _TASK_FILE.match(path.name)
             if not match:
                 continue
             point, lo, hi = map(int, match.groups())
-            try:
-                pq.read_metadata(path)
-            except Exception:  # a file cut short (a crash of the machine): run it again
-                path.unlink(missing_ok=True)
+            reason = self._task_problem(path, point, lo, hi)
+            if reason is not None:
+                self._reject(path, reason)
                 continue
             done.setdefault(point, []).append((lo, hi))
         return done
+
+    def _task_problem(self, path: Path, point: int, lo: int, hi: int) -> str | None:
+        """Why the task file ``path`` is not this sweep's runs ``lo..hi`` of ``point``; None if it is."""
+        import pyarrow.parquet as pq
+
+        if not (0 <= point < len(self.spec.points) and 0 <= lo < hi <= self.spec.points[point].runs):
+            return "its point or runs are not in this sweep"
+        try:
+            table = pq.read_table(path)
+            meta = json.loads(table.schema.metadata[b"lawnsim.task"])
+        except Exception as err:  # cut short, corrupt pages (thrift, zstd), not Parquet, no metadata
+            return f"it cannot be read ({_arrow_reason(err, path)})"
+        if (meta.get("point"), meta.get("lo"), meta.get("hi")) != (point, lo, hi):
+            return "its metadata names other runs than its file name"
+        if meta.get("digest", self.spec.digest) != self.spec.digest:  # files of format 1 carry none
+            return "it belongs to another sweep"
+        _, seeds = run_seeds(self.spec.points[point].master_seed, hi)
+        if (table.num_rows != hi - lo or not np.array_equal(table.column("run").to_numpy(), np.arange(lo, hi))
+                or not np.array_equal(table.column("seed").to_numpy(), seeds[lo:hi])):
+            return "its runs or seeds are not this sweep's"
+        return None
+
+    def _reject(self, path: Path, reason: str) -> None:
+        import warnings
+
+        rejected = self.path / "rejected"
+        rejected.mkdir(exist_ok=True)
+        target = rejected / path.name
+        for k in itertools.count(1):
+            if not target.exists():
+                break
+            target = rejected / f"{path.stem}.{k}{path.suffix}"
+        os.replace(path, target)
+        warnings.warn(SweepWarning(f"{path}: {reason}; moved to {target} and its runs computed again"),
+                      stacklevel=3)
 
     def write_task(self, point: int, lo: int, hi: int, result: dict) -> None:
         import pyarrow as pa
@@ -945,7 +991,8 @@ class SweepFolder:
             columns["curve_cut_pixels"] = pa.FixedSizeListArray.from_arrays(pa.array(result["cut"].ravel()), width)
             columns["curve_coverage"] = pa.FixedSizeListArray.from_arrays(
                 pa.array(result["coverage"].ravel()), width)
-        meta = json.dumps({"point": point, "lo": lo, "hi": hi, "columns": result["columns"]}, allow_nan=True)
+        meta = json.dumps({"point": point, "lo": lo, "hi": hi, "digest": self.spec.digest,
+                           "columns": result["columns"]}, allow_nan=True)
         table = pa.table(columns).replace_schema_metadata({"lawnsim.task": meta})
         with atomic_write(self.tasks / f"p{point}-r{lo}-{hi}.parquet", "wb") as handle:
             pq.write_table(table, handle, compression="zstd")
@@ -977,7 +1024,7 @@ class SweepFolder:
                 slices = sorted(files.get(point.index, []))
                 if not _tiles(slices, point.runs):
                     raise SweepError(f"{self.tasks}: the runs of point {point.index} are not all there; resume the sweep")
-                parts = [pq.read_table(path) for _, _, path in slices]
+                parts = [_read_task(path) for _, _, path in slices]
                 columns = json.loads(parts[0].schema.metadata[b"lawnsim.task"])["columns"]
                 tasks = pa.concat_tables([t.replace_schema_metadata(None) for t in parts])
                 buffered[0].append(self._runs_rows(point, columns, tasks, runs_schema))
@@ -1063,6 +1110,27 @@ class SweepFolder:
             tasks.column("curve_coverage").combine_chunks().flatten(),
             tasks.column("curve_cut_pixels").combine_chunks().flatten(),
         ], schema=schema)
+
+
+def _read_task(path: Path):
+    """A task file's table, or SweepError naming the file (it was checked when the sweep started)."""
+    import pyarrow.parquet as pq
+
+    try:
+        return pq.read_table(path)
+    except Exception as err:  # corrupt since the check: thrift, zstd, OSError
+        raise SweepError(f"{path}: cannot read the task file ({_arrow_reason(err, path)}); "
+                         "resume the sweep to compute it again") from None
+
+
+def _arrow_reason(err: BaseException, path: Path) -> str:
+    """Why pyarrow could not read ``path``, in a few words and without the path again."""
+    text = " ".join(str(err).split()).replace(f"'{path}'", "").replace(str(path), "")
+    if "magic bytes" in text:
+        return "not a whole Parquet file: cut short, or not Parquet"
+    if isinstance(err, KeyError):
+        return "no lawnsim task metadata"
+    return (text[:100] + ("..." if len(text) > 100 else "")) or type(err).__name__
 
 
 def _label_value(value):
@@ -1336,6 +1404,9 @@ def execute(
         raise SweepSpecError(f"{folder}: not a sweep folder (no manifest.json) to resume")
     if resume is False and exists:
         raise SweepSpecError(f"{folder} already holds a sweep; resume it instead")
+    out = Path(out) if out is not None else None
+    if out is not None:
+        _check_out(out, folder, spec)
     store = SweepFolder(folder, spec)
     start = time.perf_counter()
     try:
@@ -1353,10 +1424,39 @@ def execute(
                 _run_local(spec, store, tasks, bar)
             else:
                 _run_dask(client, spec, store, tasks, bar)
-        runs_path, curves_path = store.assemble(Path(out) if out is not None else folder)
+        runs_path, curves_path = store.assemble(out if out is not None else folder)
+        if out is not None and out.resolve() != folder.resolve():
+            with atomic_write(out / OUT_MARKER, "w", encoding="utf-8") as handle:
+                json.dump({"digest": spec.digest, "folder": str(folder)}, handle)
+                handle.write("\n")
     finally:
         store.close()
     return SweepResult(spec, runs_path, curves_path, time.perf_counter() - start, remaining)
+
+
+OUT_MARKER = "sweep.json"  # beside tables written outside their sweep folder: which sweep wrote them
+
+
+def _check_out(out: Path, folder: Path, spec: SweepSpec) -> None:
+    """Refuse an output folder that holds another sweep's tables (or tables of unknown origin)."""
+    if out.exists() and not out.is_dir():
+        raise SweepSpecError(f"{out}: not a folder")
+    if not out.is_dir() or out.resolve() == folder.resolve():
+        return
+    owner = None
+    for name in ("manifest.json", OUT_MARKER):
+        if (out / name).is_file():
+            try:
+                owner = json.loads((out / name).read_text(encoding="utf-8"))["digest"]
+            except (OSError, ValueError, KeyError, TypeError):
+                owner = "unreadable"
+            break
+    has_tables = any((out / name).exists() for name in ("runs.parquet", "curves.parquet"))
+    if owner is not None and owner != spec.digest:
+        raise SweepMismatchError(f"{out} holds another sweep; its tables are not overwritten: choose another --out")
+    if owner is None and has_tables:
+        raise SweepMismatchError(f"{out} holds tables of unknown origin (runs.parquet or curves.parquet, no "
+                                 f"{OUT_MARKER}); they are not overwritten: choose another --out or remove them")
 
 
 def _bar(total: int, initial: int, enabled: bool, file):

@@ -391,3 +391,139 @@ def test_a_spec_with_a_400_digit_integer_names_the_key(tmp_path, line, fragment)
         sweep.load_spec(path)
     message = one_line(caught)
     assert fragment in message and len(message) < 300, message
+
+
+# -- class 4: the sweep store trusts only what is its own ---------------------------------------------
+
+def _tiny(simple, seed):
+    return sweep.build_spec(simple, 60.0, runs=8, seed=seed, checkpoints_s=[30.0])
+
+
+class _Tables:
+    """A sweep's two tables, equal to another's when every value is (NaN equal to NaN)."""
+
+    def __init__(self, result):
+        self.frames = result.runs, result.curves
+
+    def __eq__(self, other):
+        return all(mine.equals(theirs) for mine, theirs in zip(self.frames, other.frames))
+
+
+def _tables(result):
+    return _Tables(result)
+
+
+def _files_of(folder):
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir()) if p.is_file()}
+
+
+@pytest.fixture
+def two_sweeps(simple, tmp_path):
+    """Sweep A (seed 1) and sweep B (seed 2) finished in their folders, 4 task files each, and B's clean tables."""
+    a, b = tmp_path / "a", tmp_path / "b"
+    sweep.execute(_tiny(simple, 1), a, chunk_runs=2, progress=False)
+    clean = sweep.execute(_tiny(simple, 2), b, chunk_runs=2, progress=False)
+    return a, b, _tables(clean)
+
+
+def test_a_task_file_from_another_sweep_is_set_aside_and_recomputed(simple, two_sweeps):
+    a, b, clean = two_sweeps
+    name = sorted(p.name for p in (b / "tasks").glob("*.parquet"))[1]
+    (b / "tasks" / name).write_bytes((a / "tasks" / name).read_bytes())  # the same name, another sweep's runs
+    with pytest.warns(sweep.SweepWarning) as caught:
+        result = sweep.execute(_tiny(simple, 2), b, chunk_runs=2, progress=False)
+    [warning] = caught
+    assert str(warning.message) == (f"{b / 'tasks' / name}: it belongs to another sweep; moved to "
+                                    f"{b / 'rejected' / name} and its runs computed again")
+    assert result.computed_runs == 2 and _tables(result) == clean
+    assert (b / "rejected" / name).read_bytes() == (a / "tasks" / name).read_bytes()  # kept, not deleted
+
+
+def test_a_foreign_task_file_without_a_digest_is_caught_by_its_seeds(simple, two_sweeps):
+    """Task files of format 1 carry no digest: their seeds still tell them apart."""
+    import json
+
+    import pyarrow.parquet as pq
+
+    a, b, clean = two_sweeps
+    name = sorted(p.name for p in (b / "tasks").glob("*.parquet"))[0]
+    table = pq.read_table(a / "tasks" / name)
+    meta = json.loads(table.schema.metadata[b"lawnsim.task"])
+    del meta["digest"]
+    pq.write_table(table.replace_schema_metadata({"lawnsim.task": json.dumps(meta)}), b / "tasks" / name)
+    with pytest.warns(sweep.SweepWarning, match="its runs or seeds are not this sweep's"):
+        result = sweep.execute(_tiny(simple, 2), b, chunk_runs=2, progress=False)
+    assert result.computed_runs == 2 and _tables(result) == clean
+
+
+def test_a_task_file_with_corrupt_pages_is_named_and_recomputed(simple, two_sweeps):
+    _, b, clean = two_sweeps
+    path = sorted((b / "tasks").glob("*.parquet"))[2]
+    data = bytearray(path.read_bytes())
+    data[8:len(data) // 2] = b"\xff" * (len(data) // 2 - 8)  # the data pages; the footer still reads
+    path.write_bytes(bytes(data))
+    with pytest.warns(sweep.SweepWarning, match=rf"{path.name}: it cannot be read \("):
+        result = sweep.execute(_tiny(simple, 2), b, chunk_runs=2, progress=False)
+    assert result.computed_runs == 2 and _tables(result) == clean
+
+
+def test_resume_never_overwrites_another_sweeps_tables(simple, two_sweeps, tmp_path):
+    a, b, _ = two_sweeps
+    before = _files_of(b)
+    with pytest.raises(sweep.SweepMismatchError) as caught:  # --resume A --out B, B another sweep's folder
+        sweep.execute(_tiny(simple, 1), a, out=b, progress=False)
+    assert one_line(caught) == f"{b} holds another sweep; its tables are not overwritten: choose another --out"
+    assert _files_of(b) == before
+    other = tmp_path / "other"  # tables that another sweep wrote with --out
+    sweep.execute(_tiny(simple, 2), b, out=other, progress=False)
+    before = _files_of(other)
+    with pytest.raises(sweep.SweepMismatchError, match="holds another sweep"):
+        sweep.execute(_tiny(simple, 1), a, out=other, progress=False)
+    assert _files_of(other) == before
+
+
+def test_tables_of_unknown_origin_are_not_overwritten(simple, two_sweeps, tmp_path):
+    a, _, _ = two_sweeps
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "runs.parquet").write_bytes(b"someone's table")
+    with pytest.raises(sweep.SweepMismatchError, match="holds tables of unknown origin"):
+        sweep.execute(_tiny(simple, 1), a, out=out, progress=False)
+    assert (out / "runs.parquet").read_bytes() == b"someone's table"
+
+
+def test_the_same_sweep_may_write_its_out_folder_again(simple, two_sweeps, tmp_path):
+    a, _, _ = two_sweeps
+    out = tmp_path / "out"
+    first = sweep.execute(_tiny(simple, 1), a, out=out, progress=False)
+    again = sweep.execute(_tiny(simple, 1), a, out=out, progress=False)
+    assert _tables(again) == _tables(first) and again.computed_runs == 0
+
+
+def test_the_cli_names_a_foreign_out_folder_in_one_line(simple, two_sweeps, tmp_path, capsys):
+    from lawnsim.cli import main
+
+    a, b, _ = two_sweeps
+    spec = tmp_path / "a.toml"
+    spec.write_text(f'runs = 8\nseed = 1\nduration = 60\ncheckpoints = [30]\n[maps]\nsimple = "{MAPS / "simple.csv"}"\n')
+    before = _files_of(b)
+    assert main(["sweep", str(spec), "--resume", str(a), "--out", str(b)]) == 2
+    err = capsys.readouterr().err
+    assert err == f"lawnsim: error: {b} holds another sweep; its tables are not overwritten: choose another --out\n"
+    assert _files_of(b) == before
+
+
+@pytest.mark.filterwarnings("default::lawnsim.sweep.SweepWarning")  # as outside pytest (its config makes it an error)
+def test_the_cli_says_in_one_line_which_task_file_it_set_aside(simple, two_sweeps, tmp_path, capsys):
+    from lawnsim.cli import main
+
+    a, b, _ = two_sweeps
+    spec = tmp_path / "b.toml"
+    spec.write_text(f'runs = 8\nseed = 2\nduration = 60\ncheckpoints = [30]\n[maps]\nsimple = "{MAPS / "simple.csv"}"\n')
+    name = sorted(p.name for p in (b / "tasks").glob("*.parquet"))[3]
+    (b / "tasks" / name).write_bytes((a / "tasks" / name).read_bytes())
+    assert main(["sweep", str(spec), "--resume", str(b), "--quiet"]) == 0
+    out, err = capsys.readouterr()
+    assert err == (f"lawnsim: warning: SweepWarning: {b / 'tasks' / name}: it belongs to another sweep; moved to "
+                   f"{b / 'rejected' / name} and its runs computed again\n")
+    assert "(2 computed now" in out

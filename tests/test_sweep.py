@@ -226,10 +226,13 @@ def test_resume_computes_only_what_is_missing_and_recovers_a_cut_file(spec, refe
     assert first.computed_runs == spec.total_runs
     files = sorted((folder / "tasks").glob("*.parquet"))
     files[0].unlink()  # a task never written
-    files[1].write_bytes(files[1].read_bytes()[:100])  # a file cut short (a crash of the machine)
+    cut = files[1].read_bytes()[:100]
+    files[1].write_bytes(cut)  # a file cut short (a crash of the machine)
     (folder / "tasks" / ".p0-r0-3.parquet.x.tmp").write_bytes(b"half")  # a write that was killed
-    again = sweep.execute(spec, folder, resume=True, chunk_runs=5, progress=False)
+    with pytest.warns(sweep.SweepWarning, match=rf"{files[1].name}: it cannot be read \(not a whole Parquet file"):
+        again = sweep.execute(spec, folder, resume=True, chunk_runs=5, progress=False)
     assert again.computed_runs == 6
+    assert (folder / "rejected" / files[1].name).read_bytes() == cut  # set aside, not deleted
     assert_same_tables(again, reference)
     assert not list((folder / "tasks").glob(".*.tmp"))
 
