@@ -1149,6 +1149,11 @@ def main(argv: list[str] | None = None) -> int:
             return _main(sys.argv[1:] if argv is None else list(argv))
     except KeyboardInterrupt:
         print("lawnsim: interrupted", file=sys.stderr)
+        # the interpreter's last garbage collection of numba's compiled objects takes about a second on a
+        # loaded machine; frozen objects are skipped, so Ctrl-C ends the process well within a second
+        import gc
+
+        gc.freeze()
         return EXIT_INTERRUPTED
 
 

@@ -28,10 +28,12 @@ import numpy as np
 
 from ._kernels.grid import segment_is_free
 from ._kernels.space import fill_distance_tree, straight_path
+from .interrupts import interruptible
 from .maps import GroundMap
 
 __all__ = ["distance_tree", "shortest_path", "boustrophedon_route", "route_length"]
 
+TREE_IN_THREAD = 2**20  # [cells] a tree of more is grown in a thread that Ctrl-C does not wait for (lawnsim.interrupts)
 PARTIAL_TREES_ABOVE = 2**18  # [cells] grids larger than this grow a tree per join instead of caching whole ones
 EDGE = 1e-6  # [m] lanes stop this short of a wall: a point on a blocked square's edge is blocked
 MAX_ROUTE_LANES = 1_000_000  # lanes of one boustrophedon route (about 15 s and 250 MB of planning)
@@ -58,7 +60,10 @@ def distance_tree(free: np.ndarray, goal: tuple[int, int]) -> np.ndarray:
     """
     free = np.ascontiguousarray(free, dtype=np.bool_)
     tree = np.full((*free.shape, 2), -1, dtype=np.int64)
-    fill_distance_tree(free, int(goal[0]), int(goal[1]), tree)
+    if free.size < TREE_IN_THREAD:
+        fill_distance_tree(free, int(goal[0]), int(goal[1]), tree)
+    else:  # seconds on a map of millions of cells: Ctrl-C must not wait for it
+        interruptible(fill_distance_tree, free, int(goal[0]), int(goal[1]), tree)
     return tree
 
 

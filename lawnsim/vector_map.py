@@ -74,12 +74,14 @@ import shapely
 
 from .ground import GroundMap, MapError, check_cell_size, check_cells
 from .map_files import decode_text, read_map_bytes
+from .interrupts import interruptible
 from .map_readers import MapReader
 from .options import shown
 
 __all__ = ["DEFAULT_CELL_SIZE", "READER", "Feature", "Garden", "parse_garden", "read_garden", "read_toml_map"]
 
 DEFAULT_CELL_SIZE = 0.1
+UNION_IN_THREAD = 200  # features: a union of more may take seconds (20,000 obstacles: 13 s)
 MAX_COORDINATE = 1e6  # [m] a coordinate, radius or width in a garden: 1,000 km, far beyond any garden
 """Cell size [m] of a garden whose file gives none: resolves a 0.8 m passage into 8 cells."""
 
@@ -169,12 +171,12 @@ class Garden:
     @cached_property
     def lawn_geometry(self) -> shapely.Geometry:
         """The lawn's exact area before obstacles are cut out (a union of the lawn parts)."""
-        return shapely.union_all([f.geometry for f in self.lawn])
+        return _union([f.geometry for f in self.lawn])
 
     @cached_property
     def obstacle_geometry(self) -> shapely.Geometry:
         """The union of the obstacles (an empty geometry if there are none)."""
-        return shapely.union_all([f.geometry for f in self.obstacles])
+        return _union([f.geometry for f in self.obstacles])
 
     @property
     def exact_lawn_area(self) -> float:
@@ -453,6 +455,14 @@ def _annular_sector(centre, radius: float, width: float, from_deg: float, to_deg
         return shapely.Polygon(outer[:-1], [h[:-1] for h in holes])
     inner = np.asarray(centre) + inner_radius * unit[::-1] if inner_radius > 0 else np.asarray([centre])
     return shapely.Polygon(np.concatenate([outer, inner]))
+
+
+def _union(geometries):
+    """The union of ``geometries``; a union of many (seconds of shapely, which holds no Python frame) stops on
+    Ctrl-C within a fraction of a second (:func:`lawnsim.interrupts.interruptible`)."""
+    if len(geometries) < UNION_IN_THREAD:
+        return shapely.union_all(geometries)
+    return interruptible(shapely.union_all, geometries)
 
 
 def _invalid(geometry) -> str:

@@ -527,3 +527,93 @@ def test_the_cli_says_in_one_line_which_task_file_it_set_aside(simple, two_sweep
     assert err == (f"lawnsim: warning: SweepWarning: {b / 'tasks' / name}: it belongs to another sweep; moved to "
                    f"{b / 'rejected' / name} and its runs computed again\n")
     assert "(2 computed now" in out
+
+
+# -- class 6: Ctrl-C within one second, everywhere ----------------------------------------------------
+
+def _interrupt_when_ready(code: str, after_s: float, limit_s: float = 1.0):
+    """Run ``code`` in a fresh interpreter; once it prints "ready", wait ``after_s`` and send SIGINT.
+
+    Returns (exit status, seconds from SIGINT to exit, stderr). ``limit_s`` is the issue's one second."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    process = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True, cwd=ROOT)
+    try:
+        assert process.stdout.readline() == "ready\n", process.stderr.read()
+        time.sleep(after_s)
+        assert process.poll() is None, "the call ended before the interrupt: make it longer"
+        sent = time.perf_counter()
+        process.send_signal(signal.SIGINT)
+        _, err = process.communicate(timeout=60)
+        return process.returncode, time.perf_counter() - sent, err
+    finally:
+        process.kill()
+
+
+CATCH = """
+import gc, sys, time
+{setup}
+print("ready", flush=True)
+try:
+    {call}
+except KeyboardInterrupt:
+    gc.freeze()  # as the lawnsim command does (lawnsim.cli.main)
+    sys.exit(130)
+print("finished before the interrupt", file=sys.stderr)
+"""
+
+
+@pytest.mark.slow
+def test_ctrl_c_stops_the_home_tree_of_a_huge_map_within_a_second():
+    """A 3000 x 3000 grid: the battery's home tree takes tens of seconds of one numba call."""
+    import numpy as np
+
+    from lawnsim.planning import distance_tree
+
+    distance_tree(np.ones((3, 3), dtype=bool), (0, 0))  # compiled into the disk cache
+    code = CATCH.format(setup="import numpy as np\nfrom lawnsim.planning import distance_tree\n"
+                              "free = np.ones((3000, 3000), dtype=bool)\ndistance_tree(free[:3, :3], (0, 0))",
+                        call="distance_tree(free, (0, 0))")
+    status, waited, err = _interrupt_when_ready(code, after_s=1.0)
+    assert status == 130, err
+    assert waited < 1.0, f"{waited:.2f} s"
+
+
+@pytest.mark.slow
+def test_ctrl_c_stops_the_union_of_20000_obstacles_within_a_second():
+    code = CATCH.format(setup="import numpy as np, shapely\nfrom lawnsim.vector_map import _union\n"
+                              "rng = np.random.default_rng(1)\n"
+                              "shapes = list(shapely.buffer(shapely.points(rng.uniform(0, 1000, (20000, 2))), 3.0))",
+                        call="_union(shapes)")
+    status, waited, err = _interrupt_when_ready(code, after_s=1.0)
+    assert status == 130, err
+    assert waited < 1.0, f"{waited:.2f} s"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("runs", [16, 64])
+def test_ctrl_c_stops_grow_with_many_runs_within_a_second(runs):
+    """Each run not yet started used to start and walk before it looked at the stop flag (1.5-2.2 s)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    command = [sys.executable, "-m", "lawnsim", "grow", str(MAPS / "small_house.csv"), "--hours-per-day", "20",
+               "--quiet"]
+    subprocess.run([*command, "--days", "9", "--runs", "2"], check=True, capture_output=True)  # kernels cached
+    process = subprocess.Popen([sys.executable, "-m", "lawnsim", "grow", str(MAPS / "small_house.csv"),
+                                "--weeks", "2000", "--runs", str(runs), "--hours-per-day", "20", "--quiet"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(6.0)  # loaded from the cache and deep inside the kernel (the runs take hours)
+    assert process.poll() is None, process.communicate()
+    sent = time.perf_counter()
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=30)
+    waited = time.perf_counter() - sent
+    assert process.returncode == 130 and err == "lawnsim: interrupted\n", err
+    assert waited < 1.0, f"{waited:.2f} s"

@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit, prange
 
 from .growth import close_sward, start_sward
-from .records import OK, Growth, Schedule, Sward, Tally
+from .records import INTERRUPTED, OK, Growth, Schedule, Sward, Tally
 from .walk import count_lawn_pixels, walk
 
 QUANTILE_BINS = 1024  # bins of the histogram that finds a sample's quantiles (growth.select_quantiles)
@@ -50,6 +50,8 @@ int64 (R, 3) (``Tally.counter``); ``status`` int64 (R,); ``final`` (R, 2); ``pro
 @njit(cache=True, nogil=True)
 def grow_one(ground, motion, machine, plan, behaviour, runs, out, r):
     """Run ``r`` of :func:`batch_grow`: its own maps, one walk, the end of its recording."""
+    if out.stop[0] != 0:  # interrupted: a run not yet started ends at once, not after its setup and 4096 moves
+        return INTERRUPTED
     rows, cols = ground.lawn.shape
     n = machine.n
     lawn_pixels = count_lawn_pixels(ground.lawn, n)
