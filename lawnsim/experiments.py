@@ -24,7 +24,7 @@ from .battery import Battery
 from .coverage import pixels_needed
 from .defaults import DEFAULT_DT, MAX_REDRAWS, MOWER_SPEED
 from .driving import driving_settings
-from .options import takes_driving_options
+from .options import shown, takes_driving_options
 from .inputs import (
     behaviour_record,
     call_kernel,
@@ -160,8 +160,10 @@ def run_many(
     pixels = rows * cols * params.pixels_per_cell**2
     path_rows = 2 * (rows * cols + 2) if model.battery is not None else 0
     check_memory({"the coverage maps of the runs in flight": _threads() * (pixels + 8 * lawn_pixels + 16 * path_rows),
-                  "the per-run results": runs * 8 * (len(times) + len(levels) + 4)},
-                 "use fewer runs per call, a smaller n or fewer threads")
+                  "the per-run results": runs * 8 * (len(times) + len(levels) + 4),
+                  # a row a run and checkpoint, about 17 + levels columns of 8 bytes, built twice (arrays, frame)
+                  "the result table": runs * len(times) * 2 * 8 * (TABLE_COLUMNS + len(levels))},
+                 "use fewer runs per call, fewer checkpoints, a smaller n or fewer threads")
     if model.body_radius > 0.0:
         _check_body_memory(ground, params, model, lawn_pixels)
     batch = _batch_kernel(ground, params, model, times, level_pixels, max_redraws)
@@ -277,7 +279,7 @@ def _checkpoint_times(checkpoints_s, duration_s: float) -> list[float]:
         raise ValueError("checkpoints_s is empty")
     bad = [t for t in times if not (math.isfinite(t) and 0 <= t <= duration_s)]
     if bad:
-        raise ValueError(f"checkpoints must lie in [0, duration_s = {duration_s:g}] s, got {bad[0]:g}")
+        raise ValueError(f"checkpoints must lie in [0, duration_s = {duration_s:g}] s, got {shown(bad[0])}")
     return times
 
 
@@ -290,7 +292,7 @@ def _levels(levels) -> list[float]:
         raise ValueError(f"levels must be coverage fractions in [0, 1], got {_shown(levels)}") from None
     bad = [level for level in levels if not 0.0 <= level <= 1.0]
     if bad:
-        raise ValueError(f"coverage levels must lie in [0, 1], got {bad[0]:g}")
+        raise ValueError(f"coverage levels must lie in [0, 1], got {shown(bad[0])}")
     return levels
 
 
@@ -299,6 +301,7 @@ def _shown(value) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+TABLE_COLUMNS = 17  # run_many's table: map ... cut_pixels (more with options off their defaults)
 MAX_CHUNK_STEPS = 5e6  # steps a thread per kernel call (tens of milliseconds): the progress bar moves between calls
 
 

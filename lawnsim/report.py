@@ -2,7 +2,7 @@
 
 :func:`build_report` computes, section by section, the numbers the report quotes
 from the tables in ``data/`` (the sweeps' per-run and curve tables in Parquet, the
-small summaries in CSV; all read with :func:`lawnsim.files.read_table`) and draws
+small summaries in CSV; all read through the gate of :mod:`lawnsim.user_files`) and draws
 every figure from the same tables (and the maps in ``maps/``). Each ``_*_section``
 function returns plain data (numbers, names, lists of rows); the prose, the
 tables and the number formats are in the Jinja2 template ``report.md.j2``
@@ -21,7 +21,9 @@ previous report as it was.
 
 from __future__ import annotations
 
+import io
 import math
+import os
 from importlib import resources
 from pathlib import Path
 
@@ -31,9 +33,10 @@ import pandas as pd
 
 from .analysis import Z95, curve_rows, mean_ci, sample_sd, timer_hours, timer_table
 from .defaults import MOWER_SPEED
-from .files import read_table, staged_files
+from .files import staged_files
 from .maps import read_map
 from .strategies import STRATEGIES
+from .user_files import read_user_bytes
 
 __all__ = ["ReportError", "build_report", "REQUIRED_TABLES", "SCHEMAS"]
 
@@ -68,6 +71,7 @@ ASSUMED_GROWTH_MM_PER_DAY = 5.0  # [mm/day] an assumption, in the busiest weeks 
 HUSQVARNA = ("Automower 310", "Automower 315")  # the timer tables compared with (lawnsim.analysis.TIMER_TABLES)
 HUSQVARNA_BRACKET = (500, 750)  # [m²] the table's areas around small_house's
 TUNED_ON_M2 = 500  # [m²] the calibration lawn notebook 08 tunes the 310's speed on
+MAX_TABLE_BYTES = 256 * 2**20  # [bytes] the largest table read; data/'s largest is about 0.5 MB
 REAL_GARDEN = "real_garden.toml"  # the garden drawn as outlines (notebook 10), in maps/
 
 
@@ -135,6 +139,37 @@ SCHEMAS = {
     "real_garden_runs.parquet": {"experiment": TEXT, "map": TEXT, "run": WHOLE},
 }
 OPTIONAL_COLUMNS = {"cutting_width.csv": {"a": OPTIONAL}}  # used when present
+
+# The range of every number the report reads (issue 22, class 8: a coverage of 2.7 must not become "the robot
+# cuts 270 %"). By column name: every number is >= 0 but an effect (a difference, signed); these are bounded above
+# or strictly positive. Coverage is a fraction in the sweeps' tables and in percent in notebook 08's summaries.
+FRACTION = (0.0, 1.0)
+PERCENT = (0.0, 100.0)
+HOURS_A_DAY = (0.0, 24.0)
+UPPER_BOUNDS = {
+    **dict.fromkeys(("coverage", "coverage_2h_mean", "coverage_2h_sd", "coverage_2h_ci95", "ceiling", "level",
+                     "share", "share_of_cuttable", "cuttable_share", "efficiency", "boustrophedon_efficiency"),
+                    FRACTION),
+    **dict.fromkeys(("hours_per_day", "hours_mean", "ci95_low", "ci95_high", "hours_q05", "hours_q95",
+                     "rule_99pc_2days_h", "husqvarna_310_h", "husqvarna_315_h", "husqvarna_hours_per_day",
+                     "gardena_city_500_max_h", "mcculloch_500_max_h"), HOURS_A_DAY),
+}
+PERCENT_COLUMNS = {  # tables whose coverage columns are in percent
+    "realism_effects.csv": ("coverage_2h", "coverage_2h_ci95"),
+    "realism_calibration.csv": ("coverage", "coverage_ci95", "sportelli"),
+}
+POSITIVE = ("dt", "v", "n", "runs", "duration_s", "length_m", "width_formula_m", "swath_m", "cutting_width",
+            "lawn_m2", "lawn_area_m2", "area_m2", "cell_size_m", "cutting_height_mm", "resolution_h")
+
+
+def value_range(table: str, column: str) -> tuple[float, float, bool]:
+    """``(low, high, low_open)``: the values a number in ``column`` of ``table`` may take."""
+    if "effect" in column and not column.endswith("_ci95"):
+        return -math.inf, math.inf, False
+    if column in PERCENT_COLUMNS.get(table, ()):
+        return (*PERCENT, False)
+    low, high = UPPER_BOUNDS.get(column, (0.0, math.inf))
+    return low, high, column in POSITIVE
 # The order the report reads the rows of the per-run tables in, whatever order their files hold them in:
 # groups (models, strategies, time steps) appear in its tables, sentences and figures in this order.
 ORDER = {
@@ -264,16 +299,19 @@ def _pm(value: float, half: float, digits: int = 2, sign: bool = False) -> str:
 
 def _read(path: Path) -> pd.DataFrame:
     """Read one table (CSV or Parquet) and check it against its schema (:data:`SCHEMAS`)."""
-    if not path.is_file():
+    if not os.path.lexists(path):
         raise ReportError(f"{path}: missing (run `make notebooks` to write the tables)")
+    data = io.BytesIO(read_user_bytes(path, what="table", limit=MAX_TABLE_BYTES, error=ReportError))
     if path.suffix == ".parquet":
         try:
-            frame = read_table(path)
+            import pyarrow.parquet as pq
+
+            frame = pq.read_table(data).to_pandas()
         except (OSError, ValueError) as err:  # not Parquet, or cut short (pyarrow: ArrowInvalid, a ValueError)
             raise ReportError(f"{path}: not a readable Parquet table ({' '.join(str(err).split())})") from None
     else:
         try:
-            frame = pd.read_csv(path, skip_blank_lines=False)  # so that row i is line i + 2 of the file
+            frame = pd.read_csv(data, skip_blank_lines=False)  # so that row i is line i + 2 of the file
         except (pd.errors.ParserError, UnicodeDecodeError, pd.errors.EmptyDataError) as err:
             raise ReportError(f"{path}: not a readable CSV table ({' '.join(str(err).split())})") from None
         filled = np.flatnonzero(frame.notna().any(axis=1).to_numpy())
@@ -305,6 +343,12 @@ def _checked(frame: pd.DataFrame, path: Path, schema: dict) -> pd.DataFrame:
             _first_bad(path, column, raw, np.isinf(values.to_numpy()), "is not a finite number")
         if kind == TIME:
             _first_bad(path, column, raw, (values == -np.inf).to_numpy(), "is not a time (a number, or inf)")
+        low, high, open_low = value_range(path.name, column)
+        known = values.to_numpy()
+        outside = (known <= low if open_low else known < low) | ((known > high) & (known != np.inf))
+        _first_bad(path, column, raw, outside & ~np.isnan(known),
+                   f"is outside {'(' if open_low else '['}{low:g}, {high:g}]" + (" (a percentage)" if high == 100
+                   else " (a fraction)" if high == 1 else " (hours a day)" if high == 24 else ""))
         if kind == WHOLE:
             _first_bad(path, column, raw, (values != np.round(values)).to_numpy(), "is not a whole number")
             frame[column] = values.astype(np.int64)

@@ -72,24 +72,30 @@ from pathlib import Path
 import numpy as np
 
 from .battery import Battery
+from .defaults import MAX_STEPS
 from .experiments import DEFAULT_LEVELS, level_column, run_many
 from .files import atomic_write, read_table
+from .inputs import MemoryLimitError, check_memory
 from .maps import GroundMap, MapError, read_map
-from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, option_columns
+from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, option_columns, shown
 from .progress import progress_bar
-from .seeds import SEED_LIMIT, run_seeds
+from .seeds import MAX_RUNS, SEED_LIMIT, run_seeds
 from .strategies import STRATEGIES
 from .units import DurationError, parse_duration
+from .user_files import read_user_text
 
 __all__ = [
+    "SchedulerError",
     "SweepError",
     "SweepFolder",
     "SweepMismatchError",
     "SweepResult",
     "SweepSpec",
     "SweepSpecError",
+    "SweepWarning",
     "build_spec",
     "compute_task",
+    "connect",
     "execute",
     "load_spec",
     "plan_tasks",
@@ -115,7 +121,18 @@ POINT_COLUMNS = (
 _RUN_MANY_DEFAULTS = {
     name: p.default for name, p in inspect.signature(run_many).parameters.items() if name in RUN_OPTIONS
 }
+# the result columns of the runs and curves tables (beside the map, the point's options and its variant labels)
+RESULT_COLUMNS = ("point", "master_seed", "run", "seed", "time_s", "coverage", "cut_pixels", "motion")
+MAX_POINTS = 100_000  # points a sweep (notebook 02's sweep has 20): a grid past it is refused before it is built
+MAX_CHECKPOINTS = 100_000  # checkpoints a point (a day every second is 86,401)
+# bytes a row of a table takes while the tables are written (its columns, as pandas and then pyarrow hold them: 3
+# copies of about 8 bytes a column), for the job-size check
+TABLE_ROW_BYTES = {"runs": 3 * 8 * 12, "curves": 3 * 8 * 5}
 _TASK_FILE = re.compile(r"^p(\d+)-r(\d+)-(\d+)\.parquet$")
+
+
+class SweepWarning(UserWarning):
+    """A sweep folder held something that is not its own (a task file set aside): the sweep goes on."""
 
 
 class SweepSpecError(ValueError):
@@ -229,6 +246,8 @@ def build_spec(
     axes = [("map", [(name, _options(map_options.get(name, {}), f"map_options.{name}")) for name in grounds])]
     variant_axes, extra_columns = [], []
     for axis, values in dict(grid or {}).items():
+        if hasattr(values, "__len__") and len(values) > MAX_POINTS:  # before its options are checked one by one
+            raise SweepSpecError(f"grid.{axis}: {len(values):,} values; the limit is {MAX_POINTS:,} points a sweep")
         axes.append((axis, _axis(axis, values)))
         if isinstance(values, dict):
             if axis in POINT_COLUMNS:  # e.g. strategy = {random = {...}, spiral = {dt = 0.1}}: its column says it
@@ -238,8 +257,12 @@ def build_spec(
                                          "its label (or leaves it out)")
                 for label, opts in axes[-1][1]:
                     opts[axis] = _option(axis, label, f"grid.{axis}.{label}")
-            elif axis in ("point", "run", "seed", "master_seed", "coverage", "cut_pixels", "time_s"):
-                raise SweepSpecError(f"grid.{axis}: a variant axis cannot be named like a table column")
+            elif axis in (*RESULT_COLUMNS, *map(level_column, levels)):
+                raise SweepSpecError(f"grid.{axis}: a variant axis cannot be named like a table column "
+                                     f"({', '.join((*RESULT_COLUMNS, *map(level_column, levels)))})")
+            elif axis in OPTION_COLUMNS or axis in RUN_OPTIONS:
+                raise SweepSpecError(f"grid.{axis}: a variant axis named like an option would hide that option's "
+                                     f"column; give the option a list of values, or name the axis otherwise")
             else:
                 variant_axes.append(axis)
         elif axis not in POINT_COLUMNS and axis not in ("battery", "checkpoints_s"):
@@ -247,6 +270,7 @@ def build_spec(
         elif axis == "checkpoints_s":
             raise SweepSpecError("grid.checkpoints_s: vary checkpoints through a variant axis, not a list")
     strides = _strides(seed_strides, axes)
+    _check_point_count(axes)
 
     points = []
     for k, combo in enumerate(itertools.product(*(range(len(values)) for _, values in axes))):
@@ -271,12 +295,16 @@ def build_spec(
     bad = next((p for p in points if not 0 <= p.master_seed < SEED_LIMIT), None)
     if bad is not None:
         raise SweepSpecError(f"seed: point {bad.index} would get master seed {bad.master_seed}, outside [0, 2**32)")
+    _check_job_size(points, levels)
     return SweepSpec(grounds, tuple(points), levels, ("map", *variant_axes, *extra_columns))
 
 
 def _maps(maps) -> dict:
     if isinstance(maps, GroundMap):
         maps = [maps]
+    if isinstance(maps, (str, bytes, os.PathLike)):  # not taken apart character by character
+        raise SweepSpecError(f"maps: {os.fsdecode(maps)!r} is a path, not a map; "
+                             f"read it first: lawnsim.read_map({os.fsdecode(maps)!r})")
     if isinstance(maps, dict):
         items = list(maps.items())
     else:
@@ -285,8 +313,12 @@ def _maps(maps) -> dict:
         raise SweepSpecError("maps: give at least one map")
     grounds = {}
     for name, ground in items:
+        if isinstance(ground, (str, os.PathLike)):
+            raise SweepSpecError(f"maps: {os.fspath(ground)!r} is a path, not a map; "
+                                 f"read it first: lawnsim.read_map({os.fspath(ground)!r})")
         if not isinstance(ground, GroundMap):
-            raise SweepSpecError(f"maps: {name!r} is not a GroundMap (read one with lawnsim.read_map)")
+            raise SweepSpecError(f"maps: {name!r} is not a GroundMap (read one with lawnsim.read_map), "
+                                 f"got a {type(ground).__name__}")
         if not isinstance(name, str) or not name:
             raise SweepSpecError(f"maps: map names must be non-empty strings, got {name!r}")
         if name in grounds:
@@ -389,14 +421,58 @@ def _point(k: int, grounds: dict, labels: dict, merged: dict, master) -> Point:
         if checkpoints and checkpoints[0] == "every":
             _, every, until = checkpoints
             last = duration if until is None else min(until, duration)
-            times = {i * every for i in range(int(math.floor(last / every + 1e-9)) + 1)}
+            count = math.floor(last / every + 1e-9) + 1
+            if count > MAX_CHECKPOINTS:
+                raise SweepSpecError(f"point {k} ({name}): checkpoints every {shown(every)} s until {shown(last)} s "
+                                     f"are {count:,} checkpoints; the limit is {MAX_CHECKPOINTS:,} a point")
+            times = {i * every for i in range(count)}
         else:
             late = [t for t in checkpoints if t > duration]
             if late:
                 raise SweepSpecError(f"point {k} ({name}): checkpoint {late[0]:g} s is after the end, {duration:g} s")
             times = set(checkpoints)
+            if len(times) > MAX_CHECKPOINTS:
+                raise SweepSpecError(f"point {k} ({name}): {len(times):,} checkpoints; the limit is "
+                                     f"{MAX_CHECKPOINTS:,} a point")
         checkpoints = tuple(sorted(times | {duration}))
     return Point(k, labels["map"], labels, options, duration, checkpoints, merged["runs"], master)
+
+
+def _check_point_count(axes) -> None:
+    """Refuse a grid of more than :data:`MAX_POINTS` points before any point is built."""
+    sizes = [len(values) for _, values in axes]
+    total = math.prod(sizes)
+    if total > MAX_POINTS:
+        shape = " x ".join(f"{n:,} {axis}" for (axis, _), n in zip(axes, sizes))
+        raise SweepSpecError(f"grid: {shape} is {total:,} points; the limit is {MAX_POINTS:,} points a sweep")
+
+
+def _check_job_size(points, levels) -> None:
+    """Refuse, before anything runs, a sweep whose runs or tables exceed what ``run_many`` would allow.
+
+    Each point's runs are at most :data:`lawnsim.seeds.MAX_RUNS` (run_many's limit), each run at most
+    ``MAX_STEPS`` steps (checked by the kernels' input checks, here for every point at once), and the two
+    tables (``runs``: a row a run, ``curves``: a row a run and checkpoint), held in memory while they are
+    written, within :func:`lawnsim.inputs.memory_limit_bytes` (``LAWNSIM_MAX_MEMORY_GB``).
+    """
+    for p in points:
+        if p.runs > MAX_RUNS:
+            asked = f"{p.runs:,}" if p.runs < 10**15 else shown(p.runs)
+            raise SweepSpecError(f"runs: point {p.index} asks for {asked} runs; the limit is {MAX_RUNS:,} a "
+                                 "point, as for run_many (split the point into seeds, or give fewer runs)")
+        dt = p.options.get("dt")
+        if dt is not None and p.duration_s / dt > MAX_STEPS + 0.5:
+            raise SweepSpecError(f"point {p.index}: duration {shown(p.duration_s)} s at dt {shown(dt)} s is "
+                                 f"{p.duration_s / dt:.3g} steps a run; the limit is {MAX_STEPS:,} (use a larger dt)")
+    run_rows = sum(p.runs for p in points)
+    curve_rows = sum(p.runs * len(p.checkpoints_s) for p in points if p.checkpoints_s is not None)
+    needs = {"the runs table": run_rows * TABLE_ROW_BYTES["runs"] + run_rows * 8 * len(levels),
+             "the curves table": curve_rows * TABLE_ROW_BYTES["curves"]}
+    try:
+        check_memory(needs, f"{run_rows:,} runs and {curve_rows:,} curve rows are too many; "
+                            "give fewer runs, points or checkpoints")
+    except MemoryLimitError as err:
+        raise SweepSpecError(str(err).replace("this run needs", "this sweep's tables need", 1)) from None
 
 
 def _strides(seed_strides, axes) -> list[int]:
@@ -416,20 +492,23 @@ def _strides(seed_strides, axes) -> list[int]:
 
 def _number(value, where: str, low: float, strict: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise SweepSpecError(f"{where}: expected a number, got {value!r}")
-    value = float(value)
+        raise SweepSpecError(f"{where}: expected a number, got {shown(value)}")
+    try:
+        value = float(value)
+    except OverflowError:  # a 400-digit integer
+        raise SweepSpecError(f"{where}: must be finite, got {shown(value)}") from None
     if not math.isfinite(value) or value < low or (strict and value == low):
-        raise SweepSpecError(f"{where}: must be {'>' if strict else '>='} {low:g} and finite, got {value:g}")
+        raise SweepSpecError(f"{where}: must be {'>' if strict else '>='} {low:g} and finite, got {shown(value)}")
     return value
 
 
 def _whole(value, where: str, low: int, high: int | None = None) -> int:
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise SweepSpecError(f"{where}: expected a whole number, got {value!r}")
+        raise SweepSpecError(f"{where}: expected a whole number, got {shown(value)}")
     value = int(value)
     if value < low or (high is not None and value > high):
         span = f">= {low}" if high is None else f"in [{low}, {high}]"
-        raise SweepSpecError(f"{where}: must be {span}, got {value}")
+        raise SweepSpecError(f"{where}: must be {span}, got {shown(value)}")
     return value
 
 
@@ -439,7 +518,11 @@ def _levels(levels) -> tuple:
     except TypeError:
         raise SweepSpecError(f"levels: expected a list of coverage levels, got {levels!r}") from None
     if any(level > 1 for level in values):
-        raise SweepSpecError(f"levels: coverage levels lie in [0, 1], got {max(values):g}")
+        raise SweepSpecError(f"levels: coverage levels lie in [0, 1], got {shown(max(values))}")
+    for low, high in zip(values, values[1:]):
+        if level_column(low) == level_column(high):  # the table could not hold both (nor be read back)
+            raise SweepSpecError(f"levels: {shown(low)} and {shown(high)} would both be the column "
+                                 f"{level_column(low)}; give levels that differ in their first 6 digits")
     return tuple(values)
 
 
@@ -490,6 +573,7 @@ def _digest(canonical: dict) -> str:
 # SPEC.toml
 
 
+MAX_SPEC_BYTES = 4 * 2**20  # a sweep spec file [bytes]: a hand-written spec is a few kB
 TOML_KEYS = ("runs", "seed", "duration", "checkpoints", "levels", "seed_strides", "maps", "options", "grid")
 _TOML_OPTION_NAMES = {"duration": "duration_s", "checkpoints": "checkpoints_s"}  # TOML name -> API name
 
@@ -504,10 +588,7 @@ def load_spec(path: str | os.PathLike) -> SweepSpec:
     import tomllib
 
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise SweepSpecError(f"{path}: cannot read the spec: {err.strerror}") from None
+    text = read_user_text(path, what="sweep spec", limit=MAX_SPEC_BYTES, error=SweepSpecError)
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
@@ -628,7 +709,10 @@ def _toml_time(value, keys) -> float:
     if isinstance(value, bool):
         raise _At(keys, f"expected a time (7200, \"2h\", \"30m\"), got {value!r}")
     if isinstance(value, numbers.Real):
-        return float(value)
+        try:
+            return float(value)
+        except OverflowError:  # a 400-digit integer
+            raise _At(keys, f"must be a finite time in seconds, got {shown(value)}") from None
     if isinstance(value, str):
         try:
             return parse_duration(value)
@@ -834,22 +918,61 @@ class SweepFolder:
             self._lock = None
 
     def done(self) -> dict:
-        """point -> finished (lo, hi) slices, from the task files (an unreadable one is removed)."""
-        import pyarrow.parquet as pq
+        """point -> finished (lo, hi) slices, from the task files that belong to this sweep.
 
+        A task file is kept only if it reads whole and says what it is: its name, the
+        point and runs its metadata names, the sweep's digest, and seeds that are this
+        point's. Any other (cut short by a crash, corrupt, copied in from another sweep)
+        is moved to ``rejected/`` (never deleted), named in a :class:`SweepWarning`, and
+        its runs are computed again.
+        """
         done = {}
-        for path in self.tasks.iterdir():
+        for path in sorted(self.tasks.iterdir()):
             match = _TASK_FILE.match(path.name)
             if not match:
                 continue
             point, lo, hi = map(int, match.groups())
-            try:
-                pq.read_metadata(path)
-            except Exception:  # a file cut short (a crash of the machine): run it again
-                path.unlink(missing_ok=True)
+            reason = self._task_problem(path, point, lo, hi)
+            if reason is not None:
+                self._reject(path, reason)
                 continue
             done.setdefault(point, []).append((lo, hi))
         return done
+
+    def _task_problem(self, path: Path, point: int, lo: int, hi: int) -> str | None:
+        """Why the task file ``path`` is not this sweep's runs ``lo..hi`` of ``point``; None if it is."""
+        import pyarrow.parquet as pq
+
+        if not (0 <= point < len(self.spec.points) and 0 <= lo < hi <= self.spec.points[point].runs):
+            return "its point or runs are not in this sweep"
+        try:
+            table = pq.read_table(path)
+            meta = json.loads(table.schema.metadata[b"lawnsim.task"])
+        except Exception as err:  # cut short, corrupt pages (thrift, zstd), not Parquet, no metadata
+            return f"it cannot be read ({_arrow_reason(err, path)})"
+        if (meta.get("point"), meta.get("lo"), meta.get("hi")) != (point, lo, hi):
+            return "its metadata names other runs than its file name"
+        if meta.get("digest", self.spec.digest) != self.spec.digest:  # files of format 1 carry none
+            return "it belongs to another sweep"
+        _, seeds = run_seeds(self.spec.points[point].master_seed, hi)
+        if (table.num_rows != hi - lo or not np.array_equal(table.column("run").to_numpy(), np.arange(lo, hi))
+                or not np.array_equal(table.column("seed").to_numpy(), seeds[lo:hi])):
+            return "its runs or seeds are not this sweep's"
+        return None
+
+    def _reject(self, path: Path, reason: str) -> None:
+        import warnings
+
+        rejected = self.path / "rejected"
+        rejected.mkdir(exist_ok=True)
+        target = rejected / path.name
+        for k in itertools.count(1):
+            if not target.exists():
+                break
+            target = rejected / f"{path.stem}.{k}{path.suffix}"
+        os.replace(path, target)
+        warnings.warn(SweepWarning(f"{path}: {reason}; moved to {target} and its runs computed again"),
+                      stacklevel=3)
 
     def write_task(self, point: int, lo: int, hi: int, result: dict) -> None:
         import pyarrow as pa
@@ -868,7 +991,8 @@ class SweepFolder:
             columns["curve_cut_pixels"] = pa.FixedSizeListArray.from_arrays(pa.array(result["cut"].ravel()), width)
             columns["curve_coverage"] = pa.FixedSizeListArray.from_arrays(
                 pa.array(result["coverage"].ravel()), width)
-        meta = json.dumps({"point": point, "lo": lo, "hi": hi, "columns": result["columns"]}, allow_nan=True)
+        meta = json.dumps({"point": point, "lo": lo, "hi": hi, "digest": self.spec.digest,
+                           "columns": result["columns"]}, allow_nan=True)
         table = pa.table(columns).replace_schema_metadata({"lawnsim.task": meta})
         with atomic_write(self.tasks / f"p{point}-r{lo}-{hi}.parquet", "wb") as handle:
             pq.write_table(table, handle, compression="zstd")
@@ -900,7 +1024,7 @@ class SweepFolder:
                 slices = sorted(files.get(point.index, []))
                 if not _tiles(slices, point.runs):
                     raise SweepError(f"{self.tasks}: the runs of point {point.index} are not all there; resume the sweep")
-                parts = [pq.read_table(path) for _, _, path in slices]
+                parts = [_read_task(path) for _, _, path in slices]
                 columns = json.loads(parts[0].schema.metadata[b"lawnsim.task"])["columns"]
                 tasks = pa.concat_tables([t.replace_schema_metadata(None) for t in parts])
                 buffered[0].append(self._runs_rows(point, columns, tasks, runs_schema))
@@ -988,6 +1112,27 @@ class SweepFolder:
         ], schema=schema)
 
 
+def _read_task(path: Path):
+    """A task file's table, or SweepError naming the file (it was checked when the sweep started)."""
+    import pyarrow.parquet as pq
+
+    try:
+        return pq.read_table(path)
+    except Exception as err:  # corrupt since the check: thrift, zstd, OSError
+        raise SweepError(f"{path}: cannot read the task file ({_arrow_reason(err, path)}); "
+                         "resume the sweep to compute it again") from None
+
+
+def _arrow_reason(err: BaseException, path: Path) -> str:
+    """Why pyarrow could not read ``path``, in a few words and without the path again."""
+    text = " ".join(str(err).split()).replace(f"'{path}'", "").replace(str(path), "")
+    if "magic bytes" in text:
+        return "not a whole Parquet file: cut short, or not Parquet"
+    if isinstance(err, KeyError):
+        return "no lawnsim task metadata"
+    return (text[:100] + ("..." if len(text) > 100 else "")) or type(err).__name__
+
+
 def _label_value(value):
     """A label as a table value: numbers and text as they are, anything else (a turn range, a slip) as text."""
     if value is None or isinstance(value, (str, numbers.Real)):
@@ -1056,6 +1201,76 @@ class SweepResult:
         if self._curves is None and self.curves_path is not None:
             self._curves = read_table(self.curves_path)
         return self._curves
+
+
+class SchedulerError(ValueError):
+    """A scheduler address that cannot be used: unreachable, or not a dask scheduler."""
+
+
+CONNECT_TIMEOUT_S = 10.0  # [s] to reach a scheduler and hear its first bytes
+MAX_HANDSHAKE_BYTES = 64 * 2**20  # a dask scheduler's first message (its handshake) is a few hundred bytes
+
+
+def connect(address: str, *, timeout_s: float = CONNECT_TIMEOUT_S):
+    """A ``distributed.Client`` of the dask scheduler at ``address``, or one line saying why not.
+
+    Before dask connects, a plain socket checks that a dask scheduler answers at a
+    ``tcp://`` address: a scheduler sends its handshake as soon as a connection
+    opens, framed by its length (8 bytes). An HTTP server sends nothing (it waits
+    for a request), a server with a banner sends text whose first 8 bytes read as
+    an impossible length: both are refused within ``timeout_s`` instead of hanging
+    for minutes or reading "2.82 EiB". Other schemes (``tls://``, ``inproc://``)
+    go to dask directly, with the same timeout.
+
+    Raises
+    ------
+    SchedulerError
+        ``"cannot reach the scheduler: ..."`` or ``"not a dask scheduler: ..."``.
+    ImportError
+        dask.distributed is not installed (``pip install 'lawnsim[dask]'``).
+    """
+    from distributed import Client
+
+    _probe_scheduler(address, timeout_s)
+    try:
+        return Client(address, timeout=timeout_s)
+    except (OSError, TimeoutError, ValueError) as err:
+        raise SchedulerError(f"cannot reach the scheduler: {' '.join(str(err).split()) or type(err).__name__}") from None
+
+
+def _probe_scheduler(address: str, timeout_s: float) -> None:
+    import socket
+    import struct
+    from urllib.parse import urlsplit
+
+    scheme, _, rest = address.rpartition("://")
+    if scheme not in ("", "tcp"):
+        return
+    try:
+        parts = urlsplit(f"tcp://{rest}")
+        host, port = parts.hostname, parts.port
+    except ValueError as err:
+        raise SchedulerError(f"not a scheduler address (tcp://HOST:PORT): {err}") from None
+    if not host or port is None:
+        raise SchedulerError("not a scheduler address: give tcp://HOST:PORT, e.g. tcp://127.0.0.1:8786")
+    try:
+        with socket.create_connection((host, port), timeout=timeout_s) as sock:
+            sock.settimeout(timeout_s)
+            head = b""
+            while len(head) < 8:
+                chunk = sock.recv(8 - len(head))
+                if not chunk:
+                    raise SchedulerError(f"not a dask scheduler: {host}:{port} closed the connection "
+                                         f"after {len(head)} bytes")
+                head += chunk
+    except socket.timeout:
+        raise SchedulerError(f"not a dask scheduler: {host}:{port} accepted the connection but sent nothing in "
+                             f"{timeout_s:g} s (an HTTP server, or a server waiting for a request)") from None
+    except OSError as err:
+        raise SchedulerError(f"cannot reach the scheduler: {err.strerror or err}") from None
+    (size,) = struct.unpack("Q", head)
+    if not 0 < size <= MAX_HANDSHAKE_BYTES:
+        raise SchedulerError(f"not a dask scheduler: {host}:{port} answered {head!r}")
 
 
 def run(
@@ -1189,6 +1404,9 @@ def execute(
         raise SweepSpecError(f"{folder}: not a sweep folder (no manifest.json) to resume")
     if resume is False and exists:
         raise SweepSpecError(f"{folder} already holds a sweep; resume it instead")
+    out = Path(out) if out is not None else None
+    if out is not None:
+        _check_out(out, folder, spec)
     store = SweepFolder(folder, spec)
     start = time.perf_counter()
     try:
@@ -1206,10 +1424,39 @@ def execute(
                 _run_local(spec, store, tasks, bar)
             else:
                 _run_dask(client, spec, store, tasks, bar)
-        runs_path, curves_path = store.assemble(Path(out) if out is not None else folder)
+        runs_path, curves_path = store.assemble(out if out is not None else folder)
+        if out is not None and out.resolve() != folder.resolve():
+            with atomic_write(out / OUT_MARKER, "w", encoding="utf-8") as handle:
+                json.dump({"digest": spec.digest, "folder": str(folder)}, handle)
+                handle.write("\n")
     finally:
         store.close()
     return SweepResult(spec, runs_path, curves_path, time.perf_counter() - start, remaining)
+
+
+OUT_MARKER = "sweep.json"  # beside tables written outside their sweep folder: which sweep wrote them
+
+
+def _check_out(out: Path, folder: Path, spec: SweepSpec) -> None:
+    """Refuse an output folder that holds another sweep's tables (or tables of unknown origin)."""
+    if out.exists() and not out.is_dir():
+        raise SweepSpecError(f"{out}: not a folder")
+    if not out.is_dir() or out.resolve() == folder.resolve():
+        return
+    owner = None
+    for name in ("manifest.json", OUT_MARKER):
+        if (out / name).is_file():
+            try:
+                owner = json.loads((out / name).read_text(encoding="utf-8"))["digest"]
+            except (OSError, ValueError, KeyError, TypeError):
+                owner = "unreadable"
+            break
+    has_tables = any((out / name).exists() for name in ("runs.parquet", "curves.parquet"))
+    if owner is not None and owner != spec.digest:
+        raise SweepMismatchError(f"{out} holds another sweep; its tables are not overwritten: choose another --out")
+    if owner is None and has_tables:
+        raise SweepMismatchError(f"{out} holds tables of unknown origin (runs.parquet or curves.parquet, no "
+                                 f"{OUT_MARKER}); they are not overwritten: choose another --out or remove them")
 
 
 def _bar(total: int, initial: int, enabled: bool, file):

@@ -74,11 +74,15 @@ import shapely
 
 from .ground import GroundMap, MapError, check_cell_size, check_cells
 from .map_files import decode_text, read_map_bytes
+from .interrupts import interruptible
 from .map_readers import MapReader
+from .options import shown
 
 __all__ = ["DEFAULT_CELL_SIZE", "READER", "Feature", "Garden", "parse_garden", "read_garden", "read_toml_map"]
 
 DEFAULT_CELL_SIZE = 0.1
+UNION_IN_THREAD = 200  # features: a union of more may take seconds (20,000 obstacles: 13 s)
+MAX_COORDINATE = 1e6  # [m] a coordinate, radius or width in a garden: 1,000 km, far beyond any garden
 """Cell size [m] of a garden whose file gives none: resolves a 0.8 m passage into 8 cells."""
 
 FEATURE_KINDS = ("lawn", "obstacle")
@@ -167,12 +171,12 @@ class Garden:
     @cached_property
     def lawn_geometry(self) -> shapely.Geometry:
         """The lawn's exact area before obstacles are cut out (a union of the lawn parts)."""
-        return shapely.union_all([f.geometry for f in self.lawn])
+        return _union([f.geometry for f in self.lawn])
 
     @cached_property
     def obstacle_geometry(self) -> shapely.Geometry:
         """The union of the obstacles (an empty geometry if there are none)."""
-        return shapely.union_all([f.geometry for f in self.obstacles])
+        return _union([f.geometry for f in self.obstacles])
 
     @property
     def exact_lawn_area(self) -> float:
@@ -389,7 +393,7 @@ def _feature(kind: str, index: int, table: dict, lines: _Lines, fail) -> Feature
     def positive(key: str) -> float:
         value = table[key]
         if not _is_number(value) or value <= 0:
-            raise bad(f"{key} must be a number of metres > 0, got {value!r}", key)
+            raise bad(f"{key} must be a number of metres in (0, {MAX_COORDINATE:g}], got {_short(value)}", key)
         return float(value)
 
     def points(key: str, least: int, value=None) -> list[tuple[float, float]]:
@@ -426,11 +430,11 @@ def _feature(kind: str, index: int, table: dict, lines: _Lines, fail) -> Feature
         angles = {}
         for key in ("from_deg", "to_deg"):
             if not _is_number(table[key]):
-                raise bad(f"{key} must be a number of degrees, got {table[key]!r}", key)
+                raise bad(f"{key} must be a number of degrees, got {_short(table[key])}", key)
             angles[key] = float(table[key])
         sweep = angles["to_deg"] - angles["from_deg"]
         if sweep == 0 or abs(sweep) > 360:
-            raise bad(f"to_deg - from_deg must be non-zero and at most 360 degrees, got {sweep:g}", "to_deg")
+            raise bad(f"to_deg - from_deg must be non-zero and at most 360 degrees, got {shown(sweep)}", "to_deg")
         geometry = _annular_sector(centre, radius, width, angles["from_deg"], angles["to_deg"])
     if geometry.is_empty or not geometry.is_valid:
         raise bad(_invalid(geometry))
@@ -453,6 +457,14 @@ def _annular_sector(centre, radius: float, width: float, from_deg: float, to_deg
     return shapely.Polygon(np.concatenate([outer, inner]))
 
 
+def _union(geometries):
+    """The union of ``geometries``; a union of many (seconds of shapely, which holds no Python frame) stops on
+    Ctrl-C within a fraction of a second (:func:`lawnsim.interrupts.interruptible`)."""
+    if len(geometries) < UNION_IN_THREAD:
+        return shapely.union_all(geometries)
+    return interruptible(shapely.union_all, geometries)
+
+
 def _invalid(geometry) -> str:
     """Why shapely finds ``geometry`` invalid, in words: ``the outline crosses itself near (2.5, 2.5)``."""
     reason = shapely.is_valid_reason(geometry)
@@ -466,12 +478,18 @@ def _invalid(geometry) -> str:
 
 
 def _is_number(value) -> bool:
-    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+    """A finite number that a float can hold (a 400-digit integer is not one: OverflowError)."""
+    if not isinstance(value, numbers.Real) or isinstance(value, bool):
+        return False
+    try:
+        return math.isfinite(value) and abs(value) <= MAX_COORDINATE
+    except OverflowError:
+        return False
 
 
 def _point(value, bad) -> tuple[float, float]:
     if not (isinstance(value, list) and len(value) == 2 and all(_is_number(v) for v in value)):
-        raise bad(f"must be a point [x, y] of two numbers of metres, got {_short(value)}")
+        raise bad(f"must be a point [x, y] of two numbers of metres within ±{MAX_COORDINATE:g}, got {_short(value)}")
     return float(value[0]), float(value[1])
 
 
