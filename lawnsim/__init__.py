@@ -45,12 +45,13 @@ _EXPORTS = {  # public name -> the module that defines it
     "plot_trace": "plotting",
     "plot_coverage": "plotting",
     "animate_trace": "plotting",
+    "animation_image": "plotting",
     "plot_height_map": "growth_plots",
     "plot_height_distribution": "growth_plots",
     "plot_share_within": "growth_plots",
     "animate_heights": "growth_plots",
 }
-_PLOTTING = ("plot_map", "plot_trace", "plot_coverage", "animate_trace",
+_PLOTTING = ("plot_map", "plot_trace", "plot_coverage", "animate_trace", "animation_image",
              "plot_height_map", "plot_height_distribution", "plot_share_within", "animate_heights")
 _SUBMODULES = ("analysis", "body", "coverage", "driving", "edges", "files", "geometry", "growth", "growth_plots",
                "mowers", "planning", "plotting", "report", "strategies", "sweep", "theory")

@@ -25,7 +25,7 @@ from .coverage import lawn_pixels
 from .maps import GroundMap
 from .result import SimulationResult
 
-__all__ = ["plot_map", "plot_trace", "plot_coverage", "animate_trace"]
+__all__ = ["plot_map", "plot_trace", "plot_coverage", "animate_trace", "animation_image", "AnimatedImage"]
 
 LAWN_COLOUR = "#8fd18b"
 OBSTACLE_COLOUR = "#7a6a5a"
@@ -173,6 +173,7 @@ def plot_map(ground: GroundMap, *, ax=None, legend: bool = True, grid: bool | No
 
 def plot_trace(
     result: SimulationResult, *, ax=None, linewidth: float = 0.6, max_points: int = 2_000_000, grid: bool | None = None,
+    legend: bool = True,
 ):
     """Draw the robot's trace over the ground map (the assignment's Figure 2).
 
@@ -187,19 +188,33 @@ def plot_trace(
         Longer traces are thinned to about this many points for drawing.
     grid : bool, optional
         The cell grid, as in :func:`plot_map`.
+    legend : bool
+        Add a legend beside the map: lawn, obstacle, start cell, the path and
+        the start point (a dot drawn over the axes' frame, so that a start on
+        the map's edge stays visible).
 
     Returns
     -------
     matplotlib Axes
+        Its first line is the path, its second the start point.
     """
     if result.trace is None:
         raise ValueError("this result has no trace: simulate it with keep_trace=True")
     ax = plot_map(result.ground, ax=ax, legend=False, grid=grid)
     trace = result.trace
     stride = max(1, len(trace) // max_points)
-    ax.plot(trace[::stride, 0], trace[::stride, 1], color=TRACE_COLOUR, linewidth=linewidth)
-    ax.plot(*result.ground.start, marker="o", color=START_COLOUR, markeredgecolor="black", markersize=6)
+    ax.plot(trace[::stride, 0], trace[::stride, 1], color=TRACE_COLOUR, linewidth=linewidth, label="path")
+    ax.plot(*result.ground.start, linestyle="none", marker="o", color=START_COLOUR, markeredgecolor="black",
+            markersize=7, clip_on=False, zorder=5, label="start point")
     ax.set_title(f"{result.ground.name}: trace after {_duration(result.duration_s)}")
+    if legend:
+        handles = [
+            Patch(color=LAWN_COLOUR, label="lawn (L)"),
+            Patch(color=OBSTACLE_COLOUR, label="obstacle (O)"),
+            Patch(color=START_COLOUR, label="start cell (S)"),
+            *ax.get_lines()[-2:],
+        ]
+        ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     return ax
 
 
@@ -263,9 +278,11 @@ def animate_trace(
     Frame ``k`` of ``frames`` shows the trace from the start up to the time
     ``seconds * k / (frames - 1)`` [s] (rounded to a step) and the robot at its
     end, so the first frame shows the robot at the start and the last one the
-    first ``seconds`` of the run. Render it inline in Jupyter without ffmpeg
-    with ``IPython.display.HTML(anim.to_jshtml())``; the embedded frames take
-    roughly ``frames`` PNGs of the figure's size at its dpi.
+    first ``seconds`` of the run. Show it in a notebook with
+    :func:`animation_image` (an animated GIF, which JupyterLab shows in an
+    untrusted notebook too); ``IPython.display.HTML(anim.to_jshtml())`` gives a
+    player with buttons, but it is JavaScript, which an untrusted notebook does
+    not run.
 
     Parameters
     ----------
@@ -320,3 +337,105 @@ def animate_trace(
         return path, robot
 
     return FuncAnimation(ax.figure, draw, frames=int(frames), interval=interval_ms, repeat=False)
+
+
+ANIMATION_FORMATS = {"gif": "image/gif", "apng": "image/png", "webp": "image/webp"}
+"""Formats :func:`animation_image` writes, and their MIME types."""
+
+
+class AnimatedImage:
+    """An animated image in memory, shown inline by Jupyter (no JavaScript, so untrusted notebooks show it too).
+
+    Attributes
+    ----------
+    data : bytes
+        The encoded file (write it to disk as it is).
+    format : str
+        One of :data:`ANIMATION_FORMATS`.
+    mimetype : str
+        Its MIME type (an APNG is ``image/png``).
+    frames : int
+        Number of frames.
+    """
+
+    def __init__(self, data: bytes, format: str, frames: int):
+        self.data, self.format, self.frames = data, format, frames
+        self.mimetype = ANIMATION_FORMATS[format]
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        import base64
+
+        return {self.mimetype: base64.b64encode(self.data).decode("ascii"), "text/plain": repr(self)}
+
+    def __repr__(self) -> str:
+        return f"<AnimatedImage {self.format}, {self.frames} frames, {len(self.data)} bytes>"
+
+
+def animation_image(animation, *, fps: float = 10.0, format: str = "gif", hold_last_s: float = 2.0) -> AnimatedImage:
+    """Render a matplotlib animation to an animated GIF (or APNG, WebP) in memory, with Pillow.
+
+    Notebooks show the result as an image output, which JupyterLab and
+    nbviewer display without trusting the notebook (a ``to_jshtml()`` player is
+    JavaScript, which an untrusted notebook does not run). The bytes depend
+    only on the frames drawn, so rerunning the notebook gives the same output.
+    The image plays in a loop, pausing on the last frame.
+
+    Parameters
+    ----------
+    animation : matplotlib.animation.Animation
+        E.g. from :func:`animate_trace` or :func:`lawnsim.growth_plots.animate_heights`;
+        it is drawn frame by frame at its figure's dpi.
+    fps : float
+        Frames per second when played, > 0 (GIF rounds each frame's duration to 10 ms).
+    format : {"gif", "apng", "webp"}
+        The encoding. For the notebooks' maps (few flat colours), GIF is the smallest
+        (see the README of ``notebooks/``); WebP needs a Pillow built with libwebp.
+    hold_last_s : float
+        How long the last frame stays before the loop starts again [s], >= 0.
+
+    Returns
+    -------
+    AnimatedImage
+
+    Raises
+    ------
+    ValueError
+        If ``format``, ``fps`` or ``hold_last_s`` is not one of the values above.
+    """
+    import io
+
+    from matplotlib.animation import AbstractMovieWriter
+    from PIL import Image
+
+    if format not in ANIMATION_FORMATS:
+        raise ValueError(f"format must be one of {', '.join(ANIMATION_FORMATS)}, got {format!r}")
+    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
+        raise ValueError(f"fps must be a number > 0, got {fps!r}")
+    if not (isinstance(hold_last_s, (int, float)) and math.isfinite(hold_last_s) and hold_last_s >= 0):
+        raise ValueError(f"hold_last_s must be a number >= 0 [s], got {hold_last_s!r}")
+
+    images = []
+
+    class _Frames(AbstractMovieWriter):  # keeps each frame as an RGB image instead of writing a movie
+        def setup(self, fig, outfile, dpi=None):
+            self.outfile, self.fig, self.dpi = outfile, fig, fig.dpi if dpi is None else dpi
+
+        def grab_frame(self, **savefig_kwargs):
+            self.fig.canvas.draw()
+            width, height = self.fig.canvas.get_width_height(physical=True)
+            rgba = Image.frombuffer("RGBA", (width, height), self.fig.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+            images.append(rgba.convert("RGB"))
+
+        def finish(self):
+            pass
+
+    animation.save("animation", writer=_Frames(fps=fps))
+    frame_ms = 1000.0 / fps
+    durations = [round(frame_ms)] * len(images)
+    durations[-1] = round(frame_ms + 1000.0 * hold_last_s)
+    out = io.BytesIO()
+    options = {"gif": {"format": "GIF", "optimize": False},
+               "apng": {"format": "PNG", "optimize": False, "default_image": False},
+               "webp": {"format": "WEBP", "lossless": True, "method": 6}}[format]
+    images[0].save(out, save_all=True, append_images=images[1:], duration=durations, loop=0, **options)
+    return AnimatedImage(out.getvalue(), format, len(images))

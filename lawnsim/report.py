@@ -177,6 +177,8 @@ def build_report(data_dir="data", maps_dir="maps", out_dir="report") -> Path:
     """
     data_dir, maps_dir, out_dir = Path(data_dir), Path(maps_dir), Path(out_dir)
     tables = {name: _read(data_dir / name) for name in REQUIRED_TABLES}
+    tables = {name: _in_text_order(t) if name.endswith(".csv") or name == "growth_pixels.parquet" else t
+              for name, t in tables.items()}
     grounds = {name: read_map(maps_dir / f"{name}.csv") for name in MAP_NAMES}
 
     with staged_files(out_dir) as tmp:  # all files together, or none
@@ -328,9 +330,34 @@ def _cell(table, row: int) -> str:
     return f"{table}:{row + 2}"
 
 
+# The order the report's text discusses maps, models, strategies and variants in: its tables, lists and figures
+# follow it (a name not listed comes after the listed ones, in the table's order).
+TEXT_ORDER = {
+    "map": (*MAP_NAMES, "lawn_250", "lawn_500", "lawn_750", "real_garden"),
+    "model": ("seed", "disc", "disc+battery"),
+    "strategy": ("random", "spiral", "boustrophedon", "greedy"),
+    "variant": ("idealised", "+ body", "+ bounce rule", "+ motion noise", "+ turning time", "+ edge pass", "preset",
+                "preset, no edge pass"),
+}
+
+
+def _text_rank(column: pd.Series) -> pd.Series:
+    """A sort key: a column of :data:`TEXT_ORDER` as the names' places in it (NaN, sorted last, if not listed)."""
+    if column.name not in TEXT_ORDER:
+        return column
+    return column.map({name: place for place, name in enumerate(TEXT_ORDER[column.name])}).astype(float)
+
+
+def _in_text_order(frame: pd.DataFrame) -> pd.DataFrame:
+    """The rows of ``frame`` in :data:`TEXT_ORDER` (stable), keeping its index: the rows of its file."""
+    columns = [c for c in TEXT_ORDER if c in frame.columns]
+    return frame.sort_values(columns, kind="stable", key=_text_rank) if columns else frame
+
+
 def _ordered(frame: pd.DataFrame, order: list) -> pd.DataFrame:
-    """The rows of ``frame`` sorted by ``order`` (stable; an empty dt, exact motion, last)."""
-    return frame.sort_values(order, kind="stable").reset_index(drop=True)
+    """The rows of ``frame`` sorted by ``order`` (stable; names in :data:`TEXT_ORDER`; an empty dt, exact motion,
+    last)."""
+    return frame.sort_values(order, kind="stable", key=_text_rank).reset_index(drop=True)
 
 
 def _curves(runs: pd.DataFrame, curves: pd.DataFrame, name: str) -> pd.DataFrame:
@@ -443,16 +470,18 @@ def _two_hours_figures(summary: pd.DataFrame, duration: float, figures: Path) ->
     fig.colorbar(image, ax=ax, label="mean coverage [%]")
     _save(fig, figures / "dt_n_heatmap.png")
 
-    fig, ax = _figure(8.5, 5)
+    fig, ax = _figure(9, 5)
+    widest = 0.0  # the widest 95 % half-width of a mean [percentage points]
     for n, rows in summary.groupby("n"):
-        half = Z95 * rows["std"] / np.sqrt(rows["size"])
-        ax.plot(rows["dt"], 100 * rows["mean"], marker="o", label=f"N = {n}")
-        ax.fill_between(rows["dt"], 100 * (rows["mean"] - half), 100 * (rows["mean"] + half), alpha=0.25)
+        half = 100 * Z95 * rows["std"] / np.sqrt(rows["size"])
+        widest = max(widest, float(half.max()))
+        ax.errorbar(rows["dt"], 100 * rows["mean"], yerr=half, marker="o", markersize=4, capsize=3, label=f"N = {n}")
     ax.set_xscale("log")
     ax.set_xlabel("time step Δt [s]")
-    ax.set_ylabel("mean coverage after 2 h [%]")
-    ax.set_title("small_house, seed model (95 % confidence bands)")
-    ax.legend(ncols=2)
+    ax.set_ylabel(f"mean coverage after {duration / 3600:g} h [%]")
+    ax.set_title(f"small_house, seed model; error bars: 95 % interval of each mean (at most ± {widest:.2f} points)",
+                 fontsize=10)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     _save(fig, figures / "dt_curves.png")
 
 
@@ -509,7 +538,7 @@ def _workload_section(run_table: pd.DataFrame, curves: pd.DataFrame, summary: pd
     """Section 4: the hours of operation a day [h] each model needs on small_house (``area`` [m²]) against
     Husqvarna's timer table; draws ``workload.png``."""
     per_run = _ordered(run_table, ["model", "run"])
-    _workload_figure(_curves(per_run, curves, "workload"), figures)
+    _workload_figure(_curves(per_run, curves, "workload"), summary, figures)
 
     def level_time(model: str, level: float) -> float:  # [s]
         row = summary[(summary["model"] == model) & np.isclose(summary["level"], level)]
@@ -551,24 +580,34 @@ def _workload_section(run_table: pd.DataFrame, curves: pd.DataFrame, summary: pd
     }
 
 
-def _workload_figure(curves: pd.DataFrame, figures: Path) -> None:
-    """The mean coverage of each model over the first day, with its 95 % CI and the 5–95 % of the runs."""
+def _workload_figure(curves: pd.DataFrame, summary: pd.DataFrame, figures: Path) -> None:
+    """The mean coverage of each model over time, with its 95 % CI and the 5–95 % of the runs, up to a
+    little past the slowest model's mean time to the workload level (dotted: each model's)."""
+    reached = summary[np.isclose(summary["level"], LEVEL) & np.isfinite(summary["time_mean_s"])]
+    end_h = max(24.0, 1.1 * float(reached["time_mean_s"].max()) / 3600) if not reached.empty else 24.0
+    end_h = min(end_h, float(curves["time_s"].max()) / 3600)
     fig, ax = _figure(9, 5)
-    day = curves[curves["time_s"] <= 24 * 3600]
-    for model, rows in day.groupby("model", sort=False):
+    stop_s = curves["time_s"][curves["time_s"] >= end_h * 3600].min()  # the first checkpoint past the edge
+    shown = curves[curves["time_s"] <= stop_s]
+    for model, rows in shown.groupby("model", sort=False):
         stats = rows.groupby("time_s")["coverage"].agg(["mean", "std", "size"])
         half = Z95 * stats["std"] / np.sqrt(stats["size"])
         hours = stats.index / 3600
         ax.plot(hours, 100 * stats["mean"], label=model)
-        ax.fill_between(hours, 100 * (stats["mean"] - half), 100 * (stats["mean"] + half), alpha=0.25)
+        colour = ax.lines[-1].get_color()
+        ax.fill_between(hours, 100 * (stats["mean"] - half), 100 * (stats["mean"] + half), alpha=0.25, color=colour)
         low = rows.groupby("time_s")["coverage"].quantile(0.05)
         high = rows.groupby("time_s")["coverage"].quantile(0.95)
-        ax.fill_between(hours, 100 * low, 100 * high, alpha=0.08, color=ax.lines[-1].get_color())
-    ax.set_xlabel("time [h]")
-    ax.set_ylabel("coverage [%]")
-    ax.set_xlim(0, 24)
+        ax.fill_between(hours, 100 * low, 100 * high, alpha=0.08, color=colour)
+        mean_s = reached[reached["model"] == model]["time_mean_s"]
+        if not mean_s.empty:
+            ax.axvline(float(mean_s.iloc[0]) / 3600, color=colour, linestyle=":", linewidth=1.2,
+                       label=f"{model}: mean time to {100 * LEVEL:g} % ({float(mean_s.iloc[0]) / 3600:.1f} h)")
+    ax.set_xlabel("operating time [h]")
+    ax.set_ylabel("coverage of the lawn [%]")
+    ax.set_xlim(0, end_h)
     ax.set_title("small_house: mean coverage (95 % CI dark, 5–95 % of runs light)")
-    ax.legend()
+    ax.legend(loc="lower right", fontsize=9)
     _save(fig, figures / "workload.png")
 
 
@@ -632,7 +671,7 @@ def _strategy_section(runs: pd.DataFrame, curves: pd.DataFrame, summary: pd.Data
         return float(summary[(summary["map"] == name) & (summary["strategy"] == strategy)]["time_to_99_mean_s"].iloc[0])
 
     winners = []  # per map, the fastest strategy to 99 % against random
-    for r in summary.loc[summary.groupby("map")["time_to_99_mean_s"].idxmin()].to_dict("records"):
+    for r in summary.loc[summary.groupby("map", sort=False)["time_to_99_mean_s"].idxmin()].to_dict("records"):
         random_s = t99(r["map"], "random")
         winners.append({**r, "random_s": random_s, "speedup": random_s / r["time_to_99_mean_s"]})
     names = list(dict.fromkeys(summary["map"]))
@@ -669,18 +708,20 @@ def _strategy_figure(curves: pd.DataFrame, summary: pd.DataFrame, figures: Path)
             maps.append(name)
     if not maps:
         raise ReportError("strategies_curves.parquet: no map has 8 checkpoints before its slowest mean time to 99 %")
-    fig, axes = _figure(6 * len(maps), 4.5, ncols=len(maps))
+    end_h = 1.2 * max(summary[summary["map"] == name]["time_to_99_mean_s"].max() for name in maps) / 3600
+    fig, axes = _figure(6 * len(maps), 4.8, ncols=len(maps))
     axes = np.atleast_1d(axes)
     for ax, name in zip(axes, maps):
-        slowest = summary[summary["map"] == name]["time_to_99_mean_s"].max()
         for strategy, rows in curves[curves["map"] == name].groupby("strategy", sort=False):
             stats = rows.groupby("time_s")["coverage"].mean()
             ax.plot(stats.index / 3600, 100 * stats, marker=".", markersize=3, label=strategy)
         ax.set_xlabel("time [h]")
-        ax.set_ylabel("mean coverage [%]")
         ax.set_title(f"{name}: mean of the runs")
-        ax.set_xlim(0, 1.2 * slowest / 3600)
-    axes[0].legend()
+        ax.set_xlim(0, end_h)  # one time axis for every map
+        ax.set_ylim(0, 101)
+    axes[0].set_ylabel("mean coverage of the lawn [%]")
+    fig.legend(handles=axes[0].get_lines(), loc="outside lower center", ncols=len(axes[0].get_lines()),
+               frameon=False)
     _save(fig, figures / "strategies.png")
 
 
@@ -969,6 +1010,12 @@ def _growth_section(workload: pd.DataFrame, variants: pd.DataFrame, pixels: pd.D
     }
 
 
+def _timer_title(maps: list[dict], name: str) -> str:
+    """The title of a map's panel of ``growth_heights.png``: its name's timer, in hours a day."""
+    hours = next(m["hours_per_day"] for m in maps if m["map"] == name)
+    return f"mowing {hours:.2f} h a day"
+
+
 def _growth_heights(pixels: pd.DataFrame, cut: float, limit_mm: float, figures: Path) -> list[dict]:
     """Per map, the mean and tallest time-averaged height [mm] of its pixels and the share of the lawn ever
     taller than ``limit_mm``; draws the heights above the cutting height ``cut`` [mm] as ``growth_heights.png``."""
@@ -990,13 +1037,20 @@ def _growth_heights(pixels: pd.DataFrame, cut: float, limit_mm: float, figures: 
     fig, axes = _figure(5.2 * len(heights), 4.6, ncols=len(heights))
     axes = np.atleast_1d(axes)
     top = max(np.nanmax(grid) for grid, _ in heights.values())
+    from matplotlib.patches import Patch
+
+    from .plotting import OBSTACLE_COLOUR
+
     for ax, (name, (grid, extent)) in zip(axes, heights.items()):
+        ax.set_facecolor(OBSTACLE_COLOUR)  # no pixel of lawn (NaN): an obstacle, not the colour map's pale end
         image = ax.imshow(grid, origin="lower", extent=extent, cmap="YlGn", vmin=cut, vmax=top, interpolation="nearest")
-        ax.set_title(f"{name}: time-averaged height [mm]")
+        ax.set_title(f"{name}: {_timer_title(maps, name)}")
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
         ax.set_aspect("equal")
-    fig.colorbar(image, ax=list(axes), shrink=0.8, label="mm")
+    fig.colorbar(image, ax=list(axes), shrink=0.8, label="time-averaged grass height, days 7–28 [mm]")
+    fig.legend(handles=[Patch(color=OBSTACLE_COLOUR, label="obstacle (no lawn)")], loc="outside lower center",
+               frameon=False)
     _save(fig, figures / "growth_heights.png")
     return maps
 
