@@ -279,7 +279,7 @@ def animate_trace(
     ``seconds * k / (frames - 1)`` [s] (rounded to a step) and the robot at its
     end, so the first frame shows the robot at the start and the last one the
     first ``seconds`` of the run. Show it in a notebook with
-    :func:`animation_image` (an animated GIF, which JupyterLab shows in an
+    :func:`animation_image` (an animated PNG, which JupyterLab shows in an
     untrusted notebook too); ``IPython.display.HTML(anim.to_jshtml())`` gives a
     player with buttons, but it is JavaScript, which an untrusted notebook does
     not run.
@@ -339,7 +339,7 @@ def animate_trace(
     return FuncAnimation(ax.figure, draw, frames=int(frames), interval=interval_ms, repeat=False)
 
 
-ANIMATION_FORMATS = {"gif": "image/gif", "apng": "image/png", "webp": "image/webp"}
+ANIMATION_FORMATS = {"apng": "image/png", "gif": "image/gif", "webp": "image/webp"}
 """Formats :func:`animation_image` writes, and their MIME types."""
 
 
@@ -371,8 +371,8 @@ class AnimatedImage:
         return f"<AnimatedImage {self.format}, {self.frames} frames, {len(self.data)} bytes>"
 
 
-def animation_image(animation, *, fps: float = 10.0, format: str = "gif", hold_last_s: float = 2.0) -> AnimatedImage:
-    """Render a matplotlib animation to an animated GIF (or APNG, WebP) in memory, with Pillow.
+def animation_image(animation, *, fps: float = 10.0, format: str = "apng", hold_last_s: float = 2.0) -> AnimatedImage:
+    """Render a matplotlib animation to an animated PNG (or GIF, WebP) in memory, with Pillow.
 
     Notebooks show the result as an image output, which JupyterLab and
     nbviewer display without trusting the notebook (a ``to_jshtml()`` player is
@@ -387,9 +387,13 @@ def animation_image(animation, *, fps: float = 10.0, format: str = "gif", hold_l
         it is drawn frame by frame at its figure's dpi.
     fps : float
         Frames per second when played, > 0 (GIF rounds each frame's duration to 10 ms).
-    format : {"gif", "apng", "webp"}
-        The encoding. For the notebooks' maps (few flat colours), GIF is the smallest
-        (see the README of ``notebooks/``); WebP needs a Pillow built with libwebp.
+    format : {"apng", "gif", "webp"}
+        The encoding. An APNG is an ``image/png`` output, which every notebook viewer
+        shows (and browsers animate) and nbval does not compare, like any figure. For
+        notebook 01's 61 frames of 220 x 242 pixels: APNG 181 kB, GIF 529 kB (a palette
+        per frame, antialiased lines), lossless WebP 49 kB (JupyterLab 4 shows
+        ``image/webp``, not every viewer does), against 1025 kB for ``to_jshtml()``.
+        WebP needs a Pillow built with libwebp.
     hold_last_s : float
         How long the last frame stays before the loop starts again [s], >= 0.
 
@@ -420,10 +424,10 @@ def animation_image(animation, *, fps: float = 10.0, format: str = "gif", hold_l
         def setup(self, fig, outfile, dpi=None):
             self.outfile, self.fig, self.dpi = outfile, fig, fig.dpi if dpi is None else dpi
 
-        def grab_frame(self, **savefig_kwargs):
-            self.fig.canvas.draw()
-            width, height = self.fig.canvas.get_width_height(physical=True)
-            rgba = Image.frombuffer("RGBA", (width, height), self.fig.canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+        def grab_frame(self, **savefig_kwargs):  # as matplotlib's PillowWriter: any canvas, the figure's dpi
+            buffer = io.BytesIO()
+            self.fig.savefig(buffer, format="rgba", dpi=self.dpi, **savefig_kwargs)
+            rgba = Image.frombuffer("RGBA", self.frame_size, buffer.getbuffer(), "raw", "RGBA", 0, 1)
             images.append(rgba.convert("RGB"))
 
         def finish(self):

@@ -1,12 +1,16 @@
 """Figures: they draw on the given axes, return them, and label what they show."""
 
+import base64
+import io
+
 import matplotlib.pyplot as plt  # the Agg backend is set in conftest.py
 import numpy as np
 import pytest
 from matplotlib.animation import AbstractMovieWriter, FuncAnimation
+from matplotlib.figure import Figure
 
 from lawnsim import plot_coverage, plot_map, plot_trace, simulate
-from lawnsim.plotting import animate_trace
+from lawnsim.plotting import animate_trace, animation_image
 
 
 @pytest.fixture
@@ -209,3 +213,59 @@ def test_plot_coverage_of_a_large_map(ax):
     plot_trace(result, ax=ax)
     ax.figure.canvas.draw()
     assert len([t for t in ax.xaxis.get_majorticklocs() if 0 <= t <= 1500]) <= 16
+
+
+def test_plot_trace_legend_names_path_and_start(simple, ax):
+    plot_trace(simulate(simple, 60, seed=1), ax=ax)
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "lawn (L)", "obstacle (O)", "start cell (S)", "path", "start point"]
+    start = ax.get_lines()[1]
+    assert not start.get_clip_on()  # a start on the map's edge is drawn over the frame, not cut in half
+    assert tuple(start.get_xydata()[0]) == simple.start
+
+
+def _small_animation(simple, frames=4):
+    fig = Figure(figsize=(2, 2), dpi=40)
+    return animate_trace(simulate(simple, 30, seed=2), frames=frames, ax=fig.add_subplot())
+
+
+@pytest.mark.parametrize(("format", "signature", "mime"), [
+    ("apng", b"\x89PNG", "image/png"), ("gif", b"GIF89a", "image/gif"), ("webp", b"RIFF", "image/webp")])
+def test_animation_image_is_an_image_of_every_frame(simple, format, signature, mime):
+    from PIL import Image, features
+
+    if format == "webp" and not features.check("webp"):
+        pytest.skip("Pillow without libwebp")
+    image = animation_image(_small_animation(simple), fps=5, format=format)
+    assert image.data.startswith(signature) and image.mimetype == mime
+    decoded = Image.open(io.BytesIO(image.data))
+    assert decoded.n_frames == image.frames == 4 and decoded.size == (80, 80)
+    bundle = image._repr_mimebundle_()
+    assert set(bundle) == {mime, "text/plain"} and base64.b64decode(bundle[mime]) == image.data
+
+
+def test_animation_image_bytes_repeat_and_follow_the_frames(simple):
+    first = animation_image(_small_animation(simple), fps=10).data
+    assert animation_image(_small_animation(simple), fps=10).data == first  # nbval and reruns see the same output
+    assert animation_image(_small_animation(simple, frames=5), fps=10).data != first
+
+
+def test_animation_image_holds_the_last_frame(simple):
+    from PIL import Image
+
+    decoded = Image.open(io.BytesIO(animation_image(_small_animation(simple), fps=10, hold_last_s=2).data))
+    durations = []
+    for k in range(decoded.n_frames):
+        decoded.seek(k)
+        durations.append(decoded.info["duration"])
+    assert durations == [100, 100, 100, 2100]
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"format": "mp4"}, "format must be one of apng, gif, webp"), ({"fps": 0}, "fps must be a number > 0"),
+    ({"hold_last_s": -1}, r"hold_last_s must be a number >= 0 \[s\]")])
+def test_animation_image_rejects_bad_arguments(simple, kwargs, match):
+    animation = _small_animation(simple)
+    with pytest.raises(ValueError, match=match):
+        animation_image(animation, **kwargs)
+    assert animation_image(animation).frames == 4  # checked before drawing anything: it still renders
