@@ -112,3 +112,39 @@ def test_a_value_missing_or_of_the_wrong_kind_fails_loudly_and_writes_nothing(mo
     with pytest.raises(error, match=message):
         build_report(ROOT / "data", ROOT / "maps", tmp_path / "out")
     assert not (tmp_path / "out").exists()
+
+
+def _table_after(text: str, header_start: str) -> list[list[str]]:
+    """The cells of the rows of the first Markdown table whose header begins with ``header_start``."""
+    lines = text[text.index(header_start):].splitlines()
+    rows = []
+    for line in lines[2:]:
+        if not line.startswith("|"):
+            break
+        rows.append([cell.strip() for cell in line.strip("|").split("|")])
+    return rows
+
+
+def test_tables_follow_the_order_the_text_discusses(rebuilt):
+    text = (rebuilt / "report.md").read_text(encoding="utf-8")
+    models = list(dict.fromkeys(r[0] for r in _table_after(text, "| model | level |")))
+    assert models == ["`seed`", "`disc`", "`disc+battery`"]  # as section 4 introduces them
+    strategies = _table_after(text, "| map | strategy (runs) | time to 90 %")
+    assert list(dict.fromkeys(r[0] for r in strategies)) == ["`simple`", "`small_house`", "`my_map`"]
+    assert [r[1].split()[0] for r in strategies[:4]] == ["`random`", "`spiral`", "`boustrophedon`", "`greedy`"]
+    variants = [r[1] for r in _table_after(text, "| map | variant | ceiling")][:7]
+    assert variants == ["idealised", "+ body", "+ bounce rule", "+ motion noise", "+ turning time", "+ edge pass",
+                        "preset"]  # as "The five factors" lists them
+
+
+def test_numbers_at_meaningful_precision(rebuilt):
+    text = (rebuilt / "report.md").read_text(encoding="utf-8")
+    assert not re.search(r"\d\.\d{4,}", text), "a number with four or more decimals"
+    assert max(line.count(" | ") for line in text.splitlines() if line.startswith("| ")) + 1 <= 7
+
+
+def test_terms_are_defined_before_they_are_used(rebuilt):
+    text = (rebuilt / "report.md").read_text(encoding="utf-8")
+    for term, definition in (("idealised", "The **idealised mower** is"), ("cuttable", "*cuttable* lawn is"),
+                             ("ceiling", "is the *ceiling*")):
+        assert text.lower().index(term) >= text.index(definition), f"{term!r} is used before it is defined"
