@@ -144,7 +144,7 @@ def plot_share_within(samples, *, ax=None, days=None):
 def animate_heights(result: GrowthResult, *, run: int = 0, ax=None, interval_ms: float = 150.0, vmax=None):
     """Animate the height map of one run over :attr:`GrowthResult.frame_times_s`.
 
-    Show it in a notebook with :func:`lawnsim.plotting.animation_image` (an animated PNG, shown
+    Show it in a notebook with :func:`lawnsim.plotting.animation_image` (an animated GIF, shown
     in an untrusted notebook too; a ``to_jshtml()`` player is JavaScript, which is not run there).
 
     Parameters

@@ -279,7 +279,7 @@ def animate_trace(
     ``seconds * k / (frames - 1)`` [s] (rounded to a step) and the robot at its
     end, so the first frame shows the robot at the start and the last one the
     first ``seconds`` of the run. Show it in a notebook with
-    :func:`animation_image` (an animated PNG, which JupyterLab shows in an
+    :func:`animation_image` (an animated GIF, which JupyterLab shows in an
     untrusted notebook too); ``IPython.display.HTML(anim.to_jshtml())`` gives a
     player with buttons, but it is JavaScript, which an untrusted notebook does
     not run.
@@ -339,7 +339,7 @@ def animate_trace(
     return FuncAnimation(ax.figure, draw, frames=int(frames), interval=interval_ms, repeat=False)
 
 
-ANIMATION_FORMATS = {"apng": "image/png", "gif": "image/gif", "webp": "image/webp"}
+ANIMATION_FORMATS = {"gif": "image/gif", "apng": "image/png", "webp": "image/webp"}
 """Formats :func:`animation_image` writes, and their MIME types."""
 
 
@@ -371,8 +371,8 @@ class AnimatedImage:
         return f"<AnimatedImage {self.format}, {self.frames} frames, {len(self.data)} bytes>"
 
 
-def animation_image(animation, *, fps: float = 10.0, format: str = "apng", hold_last_s: float = 2.0) -> AnimatedImage:
-    """Render a matplotlib animation to an animated PNG (or GIF, WebP) in memory, with Pillow.
+def animation_image(animation, *, fps: float = 10.0, format: str = "gif", hold_last_s: float = 2.0) -> AnimatedImage:
+    """Render a matplotlib animation to an animated GIF (or APNG, WebP) in memory, with Pillow.
 
     Notebooks show the result as an image output, which JupyterLab and
     nbviewer display without trusting the notebook (a ``to_jshtml()`` player is
@@ -387,13 +387,14 @@ def animation_image(animation, *, fps: float = 10.0, format: str = "apng", hold_
         it is drawn frame by frame at its figure's dpi.
     fps : float
         Frames per second when played, > 0 (GIF rounds each frame's duration to 10 ms).
-    format : {"apng", "gif", "webp"}
-        The encoding. An APNG is an ``image/png`` output, which every notebook viewer
-        shows (and browsers animate) and nbval does not compare, like any figure. For
-        notebook 01's 61 frames of 220 x 242 pixels: APNG 181 kB, GIF 529 kB (a palette
-        per frame, antialiased lines), lossless WebP 49 kB (JupyterLab 4 shows
-        ``image/webp``, not every viewer does), against 1025 kB for ``to_jshtml()``.
-        WebP needs a Pillow built with libwebp.
+    format : {"gif", "apng", "webp"}
+        The encoding. Every notebook viewer shows ``image/gif``; an APNG is an
+        ``image/png`` output (browsers animate it); lossless WebP is the smallest, but not
+        every viewer shows ``image/webp`` (JupyterLab 4 does) and it needs a Pillow built
+        with libwebp. Measured on the notebooks' frames: notebook 01's 61 frames of
+        220 x 242 pixels take 154 kB as GIF, 204 kB as APNG, 57 kB as WebP (its
+        ``to_jshtml()`` player took 1025 kB); notebook 09's 29 height maps of 189 x 180
+        pixels 461 kB, 867 kB and 345 kB (``to_jshtml()``: 1491 kB).
     hold_last_s : float
         How long the last frame stays before the loop starts again [s], >= 0.
 

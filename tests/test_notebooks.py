@@ -185,8 +185,8 @@ def test_stored_as_one_clean_top_to_bottom_run(path):
                    if a.output_type == b.output_type == "stream"]
         assert all(a != b for a, b in streams), f"one stream in two outputs (run_notebooks joins them): {cell.source}"
         assert ("error", None) not in kinds and ("stream", "stderr") not in kinds, cell.source
-        if "NBVAL_IGNORE_OUTPUT" in cell.source:  # only the animation, whose HTML has random ids
-            assert "to_jshtml" in cell.source
+        if "NBVAL_IGNORE_OUTPUT" in cell.source:  # only an animation, whose text names its bytes (fonts' drawing)
+            assert "animation_image(" in cell.source
         assert "NBVAL_SKIP" not in cell.source
 
 

@@ -262,7 +262,7 @@ def test_animation_image_holds_the_last_frame(simple):
 
 
 @pytest.mark.parametrize(("kwargs", "match"), [
-    ({"format": "mp4"}, "format must be one of apng, gif, webp"), ({"fps": 0}, "fps must be a number > 0"),
+    ({"format": "mp4"}, "format must be one of gif, apng, webp"), ({"fps": 0}, "fps must be a number > 0"),
     ({"hold_last_s": -1}, r"hold_last_s must be a number >= 0 \[s\]")])
 def test_animation_image_rejects_bad_arguments(simple, kwargs, match):
     animation = _small_animation(simple)
