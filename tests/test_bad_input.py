@@ -13,6 +13,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -492,12 +493,68 @@ def _interrupt(argv, after_s: float, limit_s: float):
             proc.communicate()
 
 
+IMPORT_TIME = "import time:"  # the lines PYTHONPROFILEIMPORTTIME writes on stderr, one per module imported
+
+
+def _imported(line: str) -> str:
+    """The module an ``import time:`` line names (it is written when that module's import has finished)."""
+    return line.rsplit("|", 1)[-1].strip()
+
+
+def _interrupt_during_imports(argv, limit_s: float):
+    """Start the command with import times on stderr and send SIGINT as soon as NumPy is being imported.
+
+    A fixed delay cannot aim at the imports: on a loaded machine Python may not even have installed
+    its SIGINT handler after 0.25 s (the process then dies of the signal), on a fast one the imports
+    may be over. The first finished ``numpy.*`` submodule says that ``import numpy`` is under way,
+    which ``lawnsim.cli`` does only once its Ctrl-C handling is in place. Returns the status, stderr
+    without the import-time lines, the seconds to exit and the modules whose import finished.
+    """
+    environment = {**os.environ, "PYTHONPROFILEIMPORTTIME": "1"}
+    proc = subprocess.Popen([str(EXE), *map(str, argv)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True, env=environment)
+    lines, numpy_started = [], threading.Event()
+
+    def read_stderr():
+        for line in proc.stderr:
+            lines.append(line)
+            if line.startswith(IMPORT_TIME) and _imported(line).startswith("numpy."):
+                numpy_started.set()
+
+    reader = threading.Thread(target=read_stderr, daemon=True)
+    reader.start()
+    try:
+        if not numpy_started.wait(timeout=120):
+            pytest.fail(f"NumPy was not imported within 120 s (status {proc.poll()}): {''.join(lines)[-2000:]}")
+        sent = time.perf_counter()
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=limit_s)
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"still running {limit_s} s after SIGINT")
+        seconds = time.perf_counter() - sent
+        reader.join(timeout=limit_s)  # the rest of stderr, up to the end of the process's pipe
+        err = "".join(line for line in lines if not line.startswith(IMPORT_TIME))
+        modules = [_imported(line) for line in lines if line.startswith(IMPORT_TIME)]
+        return proc.returncode, err, seconds, modules
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        reader.join(timeout=limit_s)
+        proc.stderr.close()
+
+
 LONG_BATCH = ["simulate", MAPS / "small_house.csv", "--hours", "2", "--runs", "200000", "--seed", "1"]
 
 
-@pytest.mark.parametrize("after_s", [0.25, 3.0], ids=["during-imports", "during-the-runs"])
-def test_ctrl_c_stops_a_long_batch(after_s):
-    status, err, seconds = _interrupt(LONG_BATCH, after_s, limit_s=5)
+@pytest.mark.parametrize("when", ["during-imports", "during-the-runs"])
+def test_ctrl_c_stops_a_long_batch(when):
+    if when == "during-imports":
+        status, err, seconds, modules = _interrupt_during_imports(LONG_BATCH, limit_s=5)
+        assert "lawnsim.cli" in modules and "numba" not in modules  # it came while the heavy imports ran
+    else:
+        status, err, seconds = _interrupt(LONG_BATCH, 3.0, limit_s=5)
     assert (status, err) == (130, "lawnsim: interrupted\n")
     assert seconds < 2.0
 
