@@ -31,13 +31,17 @@ run: $(BASE_STAMP)
 	$(BIN)/lawnsim warmup
 	$(BIN)/lawnsim simulate maps/small_house.csv --hours 2 --seed 1 --plot out
 
-## test: the whole test suite (what CI runs), notebooks included
+# pytest-xdist: one test process per CPU (the notebooks' reruns, a minute each, beside the other tests);
+# worksteal keeps both busy to the end. The tests' numbers do not depend on it (each test seeds its own runs).
+PARALLEL = -n logical --dist worksteal
+
+## test: the whole test suite (what CI runs), notebooks included, on every CPU
 test: $(STAMP)
-	$(AS_ANY_CPU) $(BIN)/python -m pytest
+	$(AS_ANY_CPU) $(BIN)/python -m pytest $(PARALLEL)
 
 ## test-fast: everything but the tests marked slow (the notebooks' rerun, the cache, long statistics)
 test-fast: $(STAMP)
-	$(AS_ANY_CPU) $(BIN)/python -m pytest -m "not slow"
+	$(AS_ANY_CPU) $(BIN)/python -m pytest $(PARALLEL) -m "not slow"
 
 ## benchmark: speed figures of the kernels
 benchmark: $(STAMP)

@@ -30,6 +30,13 @@ def pytest_report_header(config):
             f" (NPY_DISABLE_CPU_FEATURES={' '.join(disabled) or 'unset'})")
 
 
+def pytest_collection_modifyitems(session, config, items):
+    """The notebooks' reruns first: the longest tests (about a minute each), so that under pytest-xdist
+    (`make test` runs ``-n logical --dist worksteal``) the other worker takes the short tests beside them
+    and neither waits at the end for one long test."""
+    items.sort(key=lambda item: getattr(item, "originalname", None) != "test_a_fresh_run_reproduces_outputs_and_tables_under_strict_nbval")
+
+
 @pytest.fixture(scope="session")
 def maps_dir() -> Path:
     return MAPS

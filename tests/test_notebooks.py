@@ -1,8 +1,9 @@
 """The notebooks: stored as one clean run, and a fresh run reproduces every output and table.
 
-The main test re-executes every notebook under *strict* nbval (each code cell's
+The main test re-executes each notebook under *strict* nbval (each code cell's
 outputs compared with the stored ones, after tests/nbval_sanitize.cfg) in a
-subprocess, with the notebooks' tables redirected to a temporary folder, then
+subprocess of its own (one test per notebook, so that they can run in parallel),
+with the notebook's tables redirected to a temporary folder, then
 checks that the tables are the ones committed in data/ by their content (every
 column's name, type and values; a Parquet file's bytes also hold the version of
 pyarrow that wrote it): exactly, but for float columns, which may differ across
@@ -12,6 +13,7 @@ CPUs in their last bits and must agree within tests_support.ACROSS_MACHINES_RTOL
 
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -55,7 +57,11 @@ TABLES = {  # table in data/ -> the notebook that writes it (data/README.md docu
        for name in ("month", "days", "hours", "variants", "workload", "season", "preset")},
     "growth_pixels.parquet": "09-grass-growth.ipynb",
 }
-NBVAL_TIMEOUT_S = 900
+READS = {  # notebook -> the tables of earlier notebooks that it reads from its table folder (LAWNSIM_DATA_DIR)
+    "06-my-map.ipynb": ("workload_summary.csv", "strategy_summary.csv"),
+    "09-grass-growth.ipynb": ("workload_summary.csv", "my_map_summary.csv"),
+}
+NBVAL_TIMEOUT_S = 900  # one notebook
 KERNEL_ENVIRONMENT = {  # as scripts/run_notebooks.py runs them
     "MPLBACKEND": "module://matplotlib_inline.backend_inline",
     "TQDM_DISABLE": "1",
@@ -146,11 +152,18 @@ def test_nan_and_infinity_must_stand_in_the_same_rows():
 
 
 @pytest.mark.slow
-def test_a_fresh_run_reproduces_outputs_and_tables_under_strict_nbval(tmp_path):
-    expected_cells = sum(len(_code_cells(p)) for p in NOTEBOOKS)
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_a_fresh_run_reproduces_outputs_and_tables_under_strict_nbval(tmp_path, path):
+    """One notebook per test, so that pytest-xdist runs them beside each other and the rest of the suite.
+
+    The tables it reads from other notebooks (READS) are the committed ones, copied into its
+    table folder: the tests of those notebooks check that a fresh run writes exactly them.
+    """
+    for table in READS.get(path.name, ()):
+        shutil.copyfile(ROOT / "data" / table, tmp_path / table)
     command = [
         sys.executable, "-m", "pytest", "--nbval", "--nbval-current-env",
-        "--nbval-sanitize-with", str(SANITIZE), "-p", "no:cacheprovider", "-q", *map(str, NOTEBOOKS),
+        "--nbval-sanitize-with", str(SANITIZE), "-p", "no:cacheprovider", "-q", str(path),
     ]
     environment = {**os.environ, **KERNEL_ENVIRONMENT, "LAWNSIM_DATA_DIR": str(tmp_path)}
     done = subprocess.run(
@@ -160,13 +173,27 @@ def test_a_fresh_run_reproduces_outputs_and_tables_under_strict_nbval(tmp_path):
     assert done.returncode != 5, f"nbval collected no cells:\n{report}"
     assert done.returncode == 0, f"strict nbval failed:\n{report}"
     summary = done.stdout.strip().splitlines()[-1]
-    assert re.fullmatch(rf"{expected_cells} passed in [\d.]+s( \(\S+\))?", summary), report
-    for table in TABLES:
+    assert re.fullmatch(rf"{len(_code_cells(path))} passed in [\d.]+s( \(\S+\))?", summary), report
+    own = [table for table, notebook in TABLES.items() if notebook == path.name]
+    for table in own:
         written = tmp_path / table
-        assert written.is_file(), f"{TABLES[table]} wrote no {table}"
+        assert written.is_file(), f"{path.name} wrote no {table}"
         assert_same_table(written, ROOT / "data" / table)
-    unlisted = sorted(p.name for p in tmp_path.iterdir() if p.suffix in (".csv", ".parquet") and p.name not in TABLES)
+    for table in READS.get(path.name, ()):  # read, never written over
+        assert (tmp_path / table).read_bytes() == (ROOT / "data" / table).read_bytes(), f"{path.name} rewrote {table}"
+    tables = sorted(p.name for p in tmp_path.iterdir() if p.suffix in (".csv", ".parquet"))
+    unlisted = sorted(set(tables) - set(TABLES))
     assert not unlisted, f"the notebooks write tables that TABLES does not list (nor checks): {', '.join(unlisted)}"
+    assert set(tables) == set(own) | set(READS.get(path.name, ())), f"{path.name} wrote another notebook's table"
+
+
+def test_a_notebook_reads_only_tables_that_earlier_notebooks_write():
+    """``make notebooks`` runs them in order, so what a notebook reads from its table folder is written before it."""
+    for notebook, tables in READS.items():
+        source = "".join(cell.source for cell in _code_cells(ROOT / "notebooks" / notebook))
+        for table in tables:
+            assert TABLES[table] < notebook, (notebook, table)
+            assert f'DATA_DIR / "{table}"' in source, (notebook, table)
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
