@@ -8,7 +8,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from lawnsim import GroundMap
-from lawnsim._kernels.cutting import Segment, cut_capsule, cut_path_pixels
+from lawnsim._kernels.cutting import Cuts, Segment, cut_capsule, cut_path_pixels
 from lawnsim._kernels.grid import entered_square, ray_to_wall, segment_is_free
 from lawnsim._kernels.records import Tally
 from lawnsim.geometry import distance_to_wall
@@ -24,6 +24,11 @@ def records(ground, n, keep_first=True):
     none = np.empty((0, 2))
     return Tally(np.zeros(shape, bool), first, np.empty(ground.lawn_area * n * n), np.zeros(3, np.int64), none, none,
                  np.empty(0), none, np.empty(2), np.zeros(1, np.uint8))
+
+
+def cuts(tally):
+    """What the first-cut recorders take (the walk passes them so: ``cutting.cuts_of``)."""
+    return Cuts(tally.cut_map, tally.first_cut, tally.cut_times, tally.counter)
 
 
 @pytest.mark.parametrize(
@@ -92,7 +97,7 @@ def brute_capsule(ground, n, ax, ay, bx, by, r):
 )
 def test_capsule_matches_brute_force(a, b, r, n):
     tally = records(ROOM, n)
-    cut_capsule(ROOM.free, n, tally, Segment(*a, *b, 0.0, 1.0), r, True)
+    cut_capsule(ROOM.free, n, cuts(tally), Segment(*a, *b, 0.0, 1.0), r, True)
     cut_map, first, times, counter = tally.cut_map, tally.first_cut, tally.cut_times, tally.counter
     expected = brute_capsule(ROOM, n, *a, *b, r)
     # pixel centres at distance exactly r (to rounding) may fall either way
@@ -117,9 +122,9 @@ def test_segment_pixels_are_the_pixels_the_path_crosses(a, angle, n):
     length, _ = ray_to_wall(ground.free, *a, ux, uy, math.inf)
     b = (a[0] + length * ux, a[1] + length * uy)
     tally = records(ground, n)
-    uncut = cut_path_pixels(ground.free, n, tally, Segment(*a, *b, 0.0, 0.0), 1.0, True)
+    uncut = cut_path_pixels(ground.free, n, cuts(tally), Segment(*a, *b, 0.0, 0.0), 1.0, True)
     assert not tally.cut_map.any() and tally.counter[0] == 0  # counting marks nothing
-    cut_path_pixels(ground.free, n, tally, Segment(*a, *b, 0.0, 0.0), 1.0, False)
+    cut_path_pixels(ground.free, n, cuts(tally), Segment(*a, *b, 0.0, 0.0), 1.0, False)
     cut_map, times, counter = tally.cut_map, tally.cut_times, tally.counter
     assert uncut == cut_map.sum()
     s = np.linspace(0, length, 20001)[1:-1]  # the open segment

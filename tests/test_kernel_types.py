@@ -19,10 +19,9 @@ from lawnsim._kernels import records
 from lawnsim.growth import DAY_S, Schedule
 
 # two on purpose: seed_walk, a single run records its trace and first cuts, a batch passes None and
-# its loop has none of that code (measured 1.5x faster, lawnsim._kernels.seed); walk, without growth
-# (Tally.sward None) and with it (a Sward, whose 17 arrays every call would otherwise pass by value:
-# 0.79x the speed of a stepped disc walk, lawnsim._kernels.cutting.cut_disc)
-TWO_BY_DESIGN = {"seed.seed_walk", "walk.walk"}
+# its loop has none of that code (measured 1.5x faster, lawnsim._kernels.seed). The walk is one, with
+# growth and without (Tally.sward records.NO_SWARD, a Sward of empty arrays).
+TWO_BY_DESIGN = {"seed.seed_walk"}
 
 
 def dispatchers() -> dict:
@@ -74,12 +73,29 @@ def test_every_feature_compiles_each_kernel_once(simple, small_house):
 
 
 def erased(signature) -> tuple:
-    """A signature with what is not an option erased: a literal constant's type (``edge_due(plan, 0)``
-    compiles for ``Literal[int](0)`` beside ``int64``) and the tally's (a kernel of the walk without
-    growth and of the growth run's: ``Tally.sward`` ``None`` or a ``Sward``)."""
+    """A signature with what is not an option erased: a literal constant's type (a constant
+    argument compiles for ``Literal[int](0)`` beside ``int64``)."""
     from numba.core import types
 
-    return tuple("Tally" if str(t).startswith("Tally(") else types.unliteral(t) for t in signature)
+    return tuple(types.unliteral(t) for t in signature)
+
+
+def test_no_sward_is_of_the_one_sward_type():
+    """A run without growth passes records.NO_SWARD (a batch builds its own, walk.no_sward): both of
+    the type of a growth run's recording Sward, so the walk is compiled once for all runs."""
+    import numba
+    import numpy as np
+
+    from lawnsim._kernels.walk import no_sward
+
+    recording = records.Sward(
+        records.Growth(np.ones(3), np.zeros(3), 30.0, 90.0, 30.0), *[np.zeros((2, 2))] * 2, 0.0,
+        *[np.zeros((2, 2))] * 2, *[np.zeros(4)] * 3, np.zeros(4, np.int64), *[np.zeros(4)] * 2,
+        *[np.zeros((4, 1))] * 2, np.zeros((1, 2, 2)), np.zeros(4), np.zeros(8, np.int64), np.zeros(1, np.int64))
+    assert numba.typeof(records.NO_SWARD) == numba.typeof(recording)
+    built = no_sward()
+    assert numba.typeof(built) == numba.typeof(recording)
+    assert built.last.shape[0] == 0 and records.NO_SWARD.last.shape[0] == 0
 
 
 def test_the_distance_tree_is_one_specialization_for_writable_and_read_only_maps():

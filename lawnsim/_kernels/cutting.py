@@ -24,8 +24,7 @@ from __future__ import annotations
 import math
 from collections import namedtuple
 
-from numba.core import types
-from numba.extending import overload
+import numpy as np
 
 from . import hot, kernel
 from .grid import entered_square
@@ -36,6 +35,10 @@ INF = math.inf
 
 Segment = namedtuple("Segment", ["ax", "ay", "bx", "by", "t0", "t1"])
 """One straight move from ``(ax, ay)`` to ``(bx, by)`` [cells] over ``[t0, t1]`` [s]."""
+Cuts = namedtuple("Cuts", ["cut_map", "first_cut", "cut_times", "counter"])
+"""The fields of a :data:`lawnsim._kernels.records.Tally` the first-cut recorders write (:func:`mark`):
+what :func:`cut_capsule` and :func:`cut_path_pixels` take, so that a call per move passes four
+arrays by value rather than the whole tally (:func:`cuts_of`)."""
 
 
 @hot
@@ -77,7 +80,7 @@ def cut_point(lawn, n, tally, x, y, t):
 
 
 @kernel
-def cut_path_pixels(lawn, n, tally, seg, speed, count_only):
+def cut_path_pixels(lawn, n, cuts, seg, speed, count_only):
     """The point cutter of exact motion: cut every pixel the open segment passes through.
 
     A pixel is cut at the time the mower enters it, ``t0 + distance / speed``;
@@ -92,7 +95,7 @@ def cut_path_pixels(lawn, n, tally, seg, speed, count_only):
     uncut = 0
     if length == 0.0:
         return uncut
-    cut_map = tally.cut_map
+    cut_map = cuts.cut_map
     ux = dx / length
     uy = dy / length
     # the traversal of ray_to_wall, in pixel units (side 1/n)
@@ -104,10 +107,10 @@ def cut_path_pixels(lawn, n, tally, seg, speed, count_only):
     if count_only:
         uncut += _is_uncut_lawn(lawn, n, cut_map, px, py)
     else:
-        mark(lawn, n, tally, px, py, seg.t0)
+        mark(lawn, n, cuts, px, py, seg.t0)
     step_x = 1 if ux > 0.0 else -1
     step_y = 1 if uy > 0.0 else -1
-    # distances (in pixel units) to the next vertical / horizontal pixel line, advanced incrementally
+    # distances (in pixel units) to the next vertical / horizontal pixel line, advanced incremencuts
     t_x = ((px + 1 if ux > 0.0 else px) - sx) / ux if ux != 0.0 else INF
     t_y = ((py + 1 if uy > 0.0 else py) - sy) / uy if uy != 0.0 else INF
     delta_x = abs(1.0 / ux) if ux != 0.0 else INF
@@ -129,7 +132,7 @@ def cut_path_pixels(lawn, n, tally, seg, speed, count_only):
             if count_only:
                 uncut += _is_uncut_lawn(lawn, n, cut_map, px, py)
             else:
-                mark(lawn, n, tally, px, py, seg.t0 + t * to_seconds)
+                mark(lawn, n, cuts, px, py, seg.t0 + t * to_seconds)
 
 
 @kernel
@@ -210,7 +213,7 @@ def _sort_tail(values, start, stop):
 
 
 @kernel
-def cut_capsule(lawn, n, tally, seg, r, exact_times):
+def cut_capsule(lawn, n, cuts, seg, r, exact_times):
     """The disc cutter: cut every lawn pixel whose centre lies within ``r`` [cells] of the segment.
 
     With ``exact_times`` a pixel is cut when the disc first reaches its centre,
@@ -218,8 +221,8 @@ def cut_capsule(lawn, n, tally, seg, r, exact_times):
     times this call appends to ``cut_times`` are sorted; otherwise every pixel is
     cut at ``t1`` (the end of a time step).
     """
-    cut_map = tally.cut_map
-    start = tally.counter[N_CUT]
+    cut_map = cuts.cut_map
+    start = cuts.counter[N_CUT]
     ax = seg.ax
     ay = seg.ay
     dx = seg.bx - ax
@@ -233,9 +236,9 @@ def cut_capsule(lawn, n, tally, seg, r, exact_times):
             if cut_map[py, px] or not lawn[py // n, px // n]:
                 continue
             t = _contact_time(seg, r, dx, dy, length, (px + 0.5) / n, yc) if exact_times else seg.t1
-            mark(lawn, n, tally, px, py, t)
+            mark(lawn, n, cuts, px, py, t)
     if exact_times:
-        _sort_tail(tally.cut_times, start, tally.counter[N_CUT])
+        _sort_tail(cuts.cut_times, start, cuts.counter[N_CUT])
 
 
 @kernel
@@ -311,38 +314,27 @@ def cut_capsule_passes(lawn, n, tally, seg, r):
             return
 
 
+@hot
+def cuts_of(tally):
+    """The :data:`Cuts` of ``tally``: what the cutters write, without the rest of the tally."""
+    return Cuts(tally.cut_map, tally.first_cut, tally.cut_times, tally.counter)
+
+
+@hot
 def cut_disc(lawn, n, tally, seg, r, exact_times):
     """The disc cutter's cuts of one straight move (called from compiled kernels; a call per move).
 
-    Which recorder runs is decided when the calling kernel is compiled, from the type of
-    ``tally.sward``: ``None`` (no growth recorded) gives :func:`cut_capsule` (first cuts), a
-    :data:`lawnsim._kernels.records.Sward` :func:`cut_capsule_passes` (every pass; growth runs
-    move exactly). So a walk that records no growth compiles none of the growth code and passes
-    no sward to its calls (a ``Sward`` of empty arrays instead, one type for both, measured 0.79x
-    the speed of a stepped disc walk: every call passes a record by value, and its 17 arrays
-    too), and a growth run compiles a walk of its own: the one option that is still a type. Called as
-    Python (``NUMBA_DISABLE_JIT=1``) it makes the same choice at run time.
+    A tally whose ``sward`` records growth (``sward.last`` not empty: a growth run, which moves
+    exactly) gives :func:`cut_capsule_passes` (every pass); any other (the empty
+    :data:`lawnsim._kernels.records.NO_SWARD`) :func:`cut_capsule` (first cuts). The choice is
+    made at run time, so one compiled walk serves both; :func:`cut_capsule` takes only the
+    :data:`Cuts`, not the whole tally, whose sward's arrays a call would otherwise pass by value
+    at every move (a ``Tally`` passed whole measured 0.79x the speed of a stepped disc walk).
     """
-    if tally.sward is None:
-        return cut_capsule(lawn, n, tally, seg, r, exact_times)
-    return cut_capsule_passes(lawn, n, tally, seg, r)
-
-
-@overload(cut_disc)
-def _cut_disc(lawn, n, tally, seg, r, exact_times):
-    # Not inlined: an inlined overload (inline="always") was miscompiled by numba 0.68 (trace points
-    # of the edge pass went unwritten) and warned of a variable out of scope. The call costs a move
-    # of the disc little; the point cutter's moves, one a step, do not go through here.
-    if isinstance(tally.types[tally.fields.index("sward")], types.NoneType):
-        def first(lawn, n, tally, seg, r, exact_times):
-            cut_capsule(lawn, n, tally, seg, r, exact_times)
-
-        return first
-
-    def every(lawn, n, tally, seg, r, exact_times):
+    if tally.sward.last.shape[0] > 0:
         cut_capsule_passes(lawn, n, tally, seg, r)
-
-    return every
+    else:
+        cut_capsule(lawn, n, cuts_of(tally), seg, r, exact_times)
 
 
 @hot
@@ -352,6 +344,6 @@ def cut_move(ground, motion, machine, tally, seg):
     if machine.radius > 0.0:
         cut_disc(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
     elif motion.exact:
-        cut_path_pixels(ground.lawn, machine.n, tally, seg, motion.v, False)
+        cut_path_pixels(ground.lawn, machine.n, cuts_of(tally), seg, motion.v, np.bool_(False))
     else:
         cut_point(ground.lawn, machine.n, tally, seg.bx, seg.by, seg.t1)

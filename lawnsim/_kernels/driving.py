@@ -42,7 +42,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import hot, kernel
-from .cutting import cut_disc, cut_path_pixels
+from .cutting import cut_disc, cut_path_pixels, cuts_of
 from .grid import heading_is_free, point_is_free, ray_to_wall, square_is_free
 from .records import REFLECT
 
@@ -313,4 +313,4 @@ def cut_move_at(ground, motion, machine, tally, seg, speed):
     if machine.radius > 0.0:
         cut_disc(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
     else:
-        cut_path_pixels(ground.lawn, machine.n, tally, seg, speed, False)
+        cut_path_pixels(ground.lawn, machine.n, cuts_of(tally), seg, speed, np.bool_(False))

@@ -22,6 +22,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from . import kernel
 
 DAY = 86400.0  # [s]
@@ -152,7 +154,7 @@ def heapsort(values, m):
         _sift_down(values, start, m)
     for end in range(m - 1, 0, -1):
         values[0], values[end] = values[end], values[0]
-        _sift_down(values, 0, end)
+        _sift_down(values, np.int64(0), end)
 
 
 @kernel
@@ -192,24 +194,24 @@ def select_quantiles(values, m, lo, hi, quantiles, bins, out):
     for i in range(m):
         bins[_bin_of(values[i], lo, scale, last)] += 1
     # flag (bins[b] = -count - 1) the bins that hold the ranks, in one pass: the ranks ascend
-    j = 0
-    seen = 0
+    j = np.int64(0)
+    seen = np.int64(0)
     for b in range(n_bins):
         count = bins[b]
         while j < 2 * n_q and _rank(quantiles, j, m) < seen + count:
             bins[b] = -count - 1
             j += 1
         seen += count
-    gathered = 0
+    gathered = np.int64(0)
     for i in range(m):
         if bins[_bin_of(values[i], lo, scale, last)] < 0:
             values[gathered], values[i] = values[i], values[gathered]
             gathered += 1
     heapsort(values, gathered)
     # read the ranks from the gathered values, again in one pass over the bins
-    j = 0
-    seen = 0  # values in the bins before b
-    before = 0  # gathered values (of flagged bins) before b
+    j = np.int64(0)
+    seen = np.int64(0)  # values in the bins before b
+    before = np.int64(0)  # gathered values (of flagged bins) before b
     for b in range(n_bins):
         flagged = bins[b] < 0
         count = -bins[b] - 1 if flagged else bins[b]
@@ -249,7 +251,7 @@ def take_sample(lawn, n, cut_map, sward, k):
     total = 0.0
     top = -math.inf
     low = math.inf
-    m = 0
+    m = np.int64(0)
     for py in range(rows):
         for px in range(cols):
             key_p = key[py, px]

@@ -41,7 +41,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import hot, kernel
-from .cutting import Segment, cut_path_pixels
+from .cutting import Segment, cut_path_pixels, cuts_of
 from .driving import bounce_heading, rule_base, rule_heading
 from .driving import is_free_move as step_is_free
 from .grid import heading_is_free, point_is_free, ray_to_wall
@@ -131,7 +131,7 @@ def greedy_heading(ground, motion, machine, plan, behaviour, tally, state, step)
         found += 1
         length, _ = ray_to_wall(ground.free, x, y, ux, uy, math.inf)
         run = Segment(x, y, x + length * ux, y + length * uy, 0.0, 0.0)
-        score = cut_path_pixels(ground.lawn, machine.n, tally, run, 1.0, True)
+        score = cut_path_pixels(ground.lawn, machine.n, cuts_of(tally), run, 1.0, np.bool_(True))
         if score > best:
             best = score
             best_ux = ux

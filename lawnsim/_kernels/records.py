@@ -73,10 +73,10 @@ Tally
     phase; ``trace`` float64 (T, 2) [cells] and ``trace_t`` (T,) [s] (empty: no trace);
     ``path`` float64 (P, 2): scratch for the way home; ``final`` float64 (2,): the last
     position; ``stop`` uint8 (1,): set to 1 from another thread to interrupt the run;
-    ``sward`` the grass-growth recorder (:data:`Sward`), or ``None`` (:data:`NO_SWARD`, the
-    default) to record first cuts only: the one option that is a type, so that a walk without
-    growth compiles none of the growth code and passes no sward by value to every call
-    (:func:`lawnsim._kernels.cutting.cut_disc`); a growth run compiles a walk of its own.
+    ``sward`` the grass-growth recorder (:data:`Sward`), or :data:`NO_SWARD` (the default), a
+    ``Sward`` of empty arrays, to record first cuts only: one type either way, so the walk is
+    compiled once for runs with and without growth (:func:`lawnsim._kernels.cutting.cut_disc`
+    chooses the recorder at run time).
 Schedule
     The mowing timer (:mod:`lawnsim._kernels.schedule`): ``on`` (False: the mower mows
     whenever the run has time, as without a timer); ``start`` [s after midnight] and
@@ -107,12 +107,13 @@ One type per record
 -------------------
 numba compiles a kernel once for each combination of its arguments' *types*, and a
 record's type is that of each of its fields. So the options are values, never types:
-no field is ``None`` in one run and an array in another (but ``Tally.sward``), a length of an array is its
+no field is ``None`` in one run and an array in another (``Tally.sward`` is :data:`NO_SWARD`, of empty
+arrays, without growth), a length of an array is its
 shape (not a tuple of another length), a flag is a ``bool`` and a count an ``int64``
 whatever the option, and a float field is a float even when an option sets it to a
 whole number. The wrappers (:mod:`lawnsim.inputs`, :mod:`lawnsim.growth`) build them so;
 ``tests/test_kernel_types.py`` checks that the runs of every feature compile each kernel
-once (the walk twice: with and without growth).
+once, and ``benchmarks/compile_profile.py`` lists what ``lawnsim warmup`` compiles.
 """
 
 from __future__ import annotations
@@ -152,7 +153,20 @@ Sward = namedtuple(
 NO_SCHEDULE = Schedule(False, 0.0, 0.0, 0)
 
 
-NO_SWARD = None  # Tally.sward of a run that records no growth (lawnsim._kernels.cutting.cut_disc)
+
+
+def _empty(*shape, dtype=np.float64):
+    return np.empty(shape, dtype=dtype)
+
+
+NO_SWARD = Sward(
+    Growth(_empty(0), _empty(0), 0.0, 0.0, 0.0), _empty(0, 0), _empty(0, 0), 0.0, _empty(0, 0), _empty(0, 0),
+    _empty(0), _empty(0), _empty(0), _empty(0, dtype=np.int64), _empty(0), _empty(0), _empty(0, 0), _empty(0, 0),
+    _empty(0, 0, 0), _empty(0), _empty(0, dtype=np.int64), _empty(0, dtype=np.int64),
+)
+"""``Tally.sward`` of a run that records no growth: a :data:`Sward` of empty arrays (``last`` empty:
+:func:`lawnsim._kernels.growth.recording` is False), of the same type as a recording one, so that
+runs with and without growth share one compiled walk. Nothing writes into it."""
 Tally = namedtuple(
     "Tally", ["cut_map", "first_cut", "cut_times", "counter", "events", "trace", "trace_t", "path", "final", "stop",
               "sward"],

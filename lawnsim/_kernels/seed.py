@@ -105,7 +105,7 @@ def seed_walk(ground, motion, machine, tally, seed, record):
     py = min(int(y * n), j_cell * n + n - 1)
     cut_map[py, px] = True
     if record is not None:
-        _record_step(record, 0, x, y, px, py, 1)
+        _record_step(record, np.int64(0), x, y, px, py, np.int64(1))
     cut = 1
     level = 0
     while level < n_levels and level_pixels[level] <= cut:

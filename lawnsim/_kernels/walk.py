@@ -45,7 +45,7 @@ from .moves import (
 from .paths import advance, plan_home, way_back
 from .records import (
     BACK, CHARGE, EDGE, EVENTS_FULL, HOME, INTERRUPTED, MOW, N_CUT, N_EVENTS, N_TRACE, OK, PARKED, ROUTE, SPIRAL,
-    TOO_MANY_MOVES, TRACE_FULL, TRAPPED, NO_SCHEDULE, Tally,
+    TOO_MANY_MOVES, TRACE_FULL, TRAPPED, NO_SCHEDULE, Growth, Sward, Tally,
 )
 from .schedule import next_opening, window_end
 
@@ -117,7 +117,7 @@ def _plain_step(ground, motion, machine, plan, behaviour, tally, state, drive):
     uy = state.uy
     moved = False
     if plan.code == ROUTE:
-        x, y, index, _ = advance(plan.route, plan.route.shape[0], drive.route_index, x, y, step, True)
+        x, y, index, _ = advance(plan.route, plan.route.shape[0], drive.route_index, x, y, step, np.bool_(True))
         drive = with_route_index(drive, index)
         moved = True
     elif drive.spiralling:
@@ -183,7 +183,7 @@ def _mow_step(ground, motion, machine, plan, behaviour, tally, mover):
     moved = False
     stand = False
     if plan.code == ROUTE:
-        x, y, index, _ = advance(plan.route, plan.route.shape[0], drive.route_index, x, y, step, True)
+        x, y, index, _ = advance(plan.route, plan.route.shape[0], drive.route_index, x, y, step, np.bool_(True))
         drive = with_route_index(drive, index)
         moved = True
     elif drive.spiralling:
@@ -364,7 +364,7 @@ def follow(ground, motion, machine, tally, state, n_path, target):
         state, reached = drive_to(ground, motion, machine, tally, state, tally.path[target, 0], tally.path[target, 1],
                                   motion.duration)
         return state, target + 1 if reached else target
-    x, y, target, _ = advance(tally.path, n_path, target, state.x, state.y, motion.v * motion.dt, False)
+    x, y, target, _ = advance(tally.path, n_path, target, state.x, state.y, motion.v * motion.dt, np.bool_(False))
     clock = state.clock + 1.0
     t = clock * motion.dt
     cut_move(ground, motion, machine, tally, Segment(state.x, state.y, x, y, t - motion.dt, t))
@@ -411,7 +411,7 @@ def edge_move(ground, motion, machine, plan, tally, state, index, t_end):
         state, reached = drive_to(ground, motion, machine, tally, state, plan.edge[index, 0], plan.edge[index, 1],
                                   t_end)
         return state, index + 1 if reached else index
-    x, y, index, _ = advance(plan.edge, plan.edge.shape[0], index, state.x, state.y, motion.v * motion.dt, False)
+    x, y, index, _ = advance(plan.edge, plan.edge.shape[0], index, state.x, state.y, motion.v * motion.dt, np.bool_(False))
     clock = state.clock + 1.0
     t = clock * motion.dt
     cut_move(ground, motion, machine, tally, Segment(state.x, state.y, x, y, t - motion.dt, t))
@@ -437,7 +437,7 @@ def after_edge(ground, motion, plan, tally, state, drive, battery, resume):
         state = State(state.x, state.y, ux, uy, state.clock)
         drive = leaving_station(drive, plan)
     record_event(tally, seconds(motion, state.clock), MOW)
-    return MOW, 0, state, drive
+    return MOW, np.int64(0), state, drive
 
 
 @hot
@@ -456,7 +456,7 @@ def _start(ground, motion, machine, plan, behaviour, tally, schedule):
     state = State(state.x, state.y, ux, uy, 0.0)
     drive = Drive(1, 0, plan.code == SPIRAL, ground.x0, ground.y0, 0.0, 0, 0.0)
     wander = start_wander(behaviour)
-    phase = EDGE if edge_due(plan, 0) else MOW
+    phase = EDGE if edge_due(plan, np.int64(0)) else MOW
     opens = 0.0
     if closes < 0.0:
         phase = PARKED
@@ -475,7 +475,7 @@ def _leave(ground, motion, plan, tally, mover, session, resume):
     t = seconds(motion, state.clock)
     if edge_due(plan, session):
         record_event(tally, t, EDGE)
-        return EDGE, 0, mover
+        return EDGE, np.int64(0), mover
     if plan.code == ROUTE:
         n_path = way_back(ground, tally, resume[0], resume[1])
         record_event(tally, t, BACK)
@@ -485,7 +485,7 @@ def _leave(ground, motion, plan, tally, mover, session, resume):
     drive = leaving_station(drive, plan)
     wander = with_wait(wander, 0.0)  # a turn cut short by the battery is not finished later
     record_event(tally, t, MOW)
-    return MOW, 0, Mover(state, drive, wander)
+    return MOW, np.int64(0), Mover(state, drive, wander)
 
 
 # -- the walk -----------------------------------------------------------------------------------
@@ -500,8 +500,8 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     ground, motion, machine, plan, behaviour, tally
         The records of :mod:`lawnsim._kernels.records` (``behaviour``
         :data:`lawnsim._kernels.records.TODAYS_DRIVING` for today's mower; ``tally.sward``
-        ``None`` when no growth is recorded): one compiled walk for every option, and one more
-        for growth runs.
+        :data:`lawnsim._kernels.records.NO_SWARD` when no growth is recorded): one compiled walk
+        for every option, growth runs included.
     seed : int
         Seed of numba's MT19937 for this run.
     schedule : Schedule
@@ -531,13 +531,13 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     slack = EPS + CLOCK_SLACK * end if scheduled else EPS
     state, drive, wander, phase, closes, opens = _start(ground, motion, machine, plan, behaviour, tally, schedule)
     session = 0
-    edge_index = 1  # the edge pass starts at the station, its waypoint 0
+    edge_index = np.int64(1)  # the edge pass starts at the station, its waypoint 0
     battery = machine.run > 0.0
     used = 0.0  # [clock] cutting since the last charge
     charge_left = 0.0
     charge_due = machine.charge  # [clock] to charge at the station after the trip home
-    n_path = 0
-    target = 0
+    n_path = np.int64(0)
+    target = np.int64(0)
     resume = (state.x, state.y)  # where a route was left
     moves = 0
     status = OK
@@ -556,7 +556,7 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
             if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
                 resume = (state.x, state.y)
             n_path = plan_home(ground, tally, state.x, state.y)
-            target = 0
+            target = np.int64(0)
             phase = HOME if n_path > 0 else PARKED  # (no way home: parks where it is)
             opens = next_opening(schedule, state.clock)
             record_event(tally, state.clock, phase)
@@ -581,11 +581,11 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
                     if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
                         resume = (state.x, state.y)
                     phase = HOME
-                    target = 0
+                    target = np.int64(0)
                     record_event(tally, seconds(motion, state.clock), HOME)
             elif phase == EDGE and edge_index >= plan.edge.shape[0] and end - state.clock > slack:  # the pass is done
                 phase, n_path, state, drive = after_edge(ground, motion, plan, tally, state, drive, battery, resume)
-                target = 0
+                target = np.int64(0)
         elif phase == HOME or phase == BACK:
             state, target = follow(ground, motion, machine, tally, state, n_path, target)
             if target >= n_path and end - state.clock > slack:  # home: charge; back: mow on
@@ -609,8 +609,8 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
             session += 1
             phase, n_path, mover = _leave(ground, motion, plan, tally, Mover(state, drive, wander), session, resume)
             state, drive, wander = mover
-            edge_index = 1
-            target = 0
+            edge_index = np.int64(1)
+            target = np.int64(0)
     tally.final[0] = state.x
     tally.final[1] = state.y
     if status != OK:
@@ -644,6 +644,17 @@ def count_lawn_pixels(lawn, n):
         for i in range(lawn.shape[1]):
             cells += lawn[j, i]
     return cells * n * n
+
+
+@njit(cache=True)
+def no_sward():
+    """:data:`lawnsim._kernels.records.NO_SWARD` built in a kernel: a ``Sward`` of empty arrays, of the
+    one ``Sward`` type (a growth run's)."""
+    f1 = np.empty(0, dtype=np.float64)
+    f2 = np.empty((0, 0), dtype=np.float64)
+    i1 = np.empty(0, dtype=np.int64)
+    return Sward(Growth(f1, f1, 0.0, 0.0, 0.0), f2, f2, 0.0, f2, f2, f1, f1, f1, i1, f1, f1, f2, f2,
+                 np.empty((0, 0, 0), dtype=np.float64), f1, i1, i1)
 
 
 @njit(cache=True, nogil=True, parallel=True)
@@ -683,7 +694,7 @@ def batch_walk(ground, motion, machine, plan, behaviour, seeds, checks, results)
             np.empty((path_rows, 2), dtype=np.float64),
             final[r],
             stop,
-            None,
+            no_sward(),
         )
         status[r] = walk(ground, motion, machine, plan, behaviour, tally, seeds[r], NO_SCHEDULE)
         levels_and_checkpoints(tally.cut_times, tally.counter[N_CUT], checks, cut_at_checkpoint[r], time_at_level[r])

@@ -1,0 +1,105 @@
+"""Where the cold compile goes: every specialization ``lawnsim warmup`` compiles, and its CPU seconds.
+
+Usage::
+
+    python benchmarks/compile_profile.py [--top N]
+
+It runs the steps of :func:`lawnsim.warmup.warmup` (every feature the ``lawnsim`` command can
+reach) in one fresh process whose ``NUMBA_CACHE_DIR`` is an empty folder, with a listener on
+numba's ``numba:compile`` events (``numba.core.event``): each compile of a dispatcher for one
+signature is an event, with its start and end in CPU time (``time.process_time``). A kernel's
+compile includes the compiles of the kernels it calls that were not compiled yet (they nest),
+so the table gives both the inclusive time and the *self* time (the inclusive time less that of
+the compiles nested in it); the self times add up to the total. The signatures are abbreviated
+(a record is shown by its name). Nothing here is a test: it prints figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+CHILD = r"""
+import json, sys, time
+from numba.core import event
+
+stack = []  # [start, children's inclusive time, name, signature]
+done = []   # (name, signature, inclusive, self, step)
+step_label = [""]
+
+def short(t):
+    text = str(t)
+    if "(" in text and not text.startswith(("array", "UniTuple", "Tuple", "Literal")):
+        return text.split("(", 1)[0]
+    return text
+
+class Listener(event.Listener):
+    def on_start(self, ev):
+        stack.append([time.process_time(), 0.0, ev.data["dispatcher"].py_func.__module__.rsplit(".", 1)[-1] + "."
+                      + ev.data["dispatcher"].py_func.__name__, ", ".join(short(a) for a in ev.data["args"])])
+
+    def on_end(self, ev):
+        start, children, name, signature = stack.pop()
+        inclusive = time.process_time() - start
+        if stack:
+            stack[-1][1] += inclusive
+        done.append((name, signature, inclusive, inclusive - children, step_label[0]))
+
+event.register("numba:compile", Listener())
+import lawnsim.warmup
+steps = lawnsim.warmup._steps()
+per_step = {}
+for label, step in steps:
+    step_label[0] = label
+    start = time.process_time()
+    step()
+    per_step[label] = time.process_time() - start
+print(json.dumps({"done": done, "steps": per_step}))
+"""
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--top", type=int, default=25, help="rows of the table by self time (default 25)")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix="lawnsim-numba-") as cache:
+        environment = {**os.environ, "NUMBA_CACHE_DIR": cache, "TQDM_DISABLE": "1"}
+        done = subprocess.run([sys.executable, "-c", CHILD], env=environment, capture_output=True, text=True,
+                              check=True)
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    events = result["done"]
+    print("| warmup step | CPU s |\n| --- | --- |")
+    for label, seconds in result["steps"].items():
+        print(f"| {label} | {seconds:.1f} |")
+    print(f"| all | {sum(result['steps'].values()):.1f} |\n")
+    per_kernel: dict[str, list] = {}
+    for name, signature, inclusive, own, step in events:
+        entry = per_kernel.setdefault(name, [0, 0.0, 0.0, []])
+        entry[0] += 1
+        entry[1] += own
+        entry[2] = max(entry[2], inclusive)
+        entry[3].append((signature, step))
+    total = sum(e[3] for e in events)
+    print(f"{len(events)} specializations of {len(per_kernel)} kernels compiled, {total:.1f} s CPU in all "
+          "(self times)\n")
+    print("| kernel | specializations | self CPU s | largest inclusive CPU s |\n| --- | --- | --- | --- |")
+    rows = sorted(per_kernel.items(), key=lambda kv: -kv[1][1])
+    for name, (count, own, inclusive, _) in rows[:args.top]:
+        print(f"| `{name}` | {count} | {own:.1f} | {inclusive:.1f} |")
+    rest = rows[args.top:]
+    if rest:
+        print(f"| {len(rest)} others | {sum(r[1][0] for r in rest)} | {sum(r[1][1] for r in rest):.1f} | |")
+    print("\nkernels compiled more than once (signature, first warmup step that compiled it):")
+    for name, (count, _, _, signatures) in rows:
+        if count > 1:
+            print(f"  {name}:")
+            for signature, step in signatures:
+                print(f"    ({signature})  [{step}]")
+
+
+if __name__ == "__main__":
+    main()
