@@ -68,16 +68,8 @@ def test_every_feature_compiles_each_kernel_once(simple, small_house):
     grow(simple, DAY_S, schedule=Schedule(2, days="mon-fri"), runs=1, seed=1, progress=False, bounce="reflect",
          quantiles=(0.5,), frame_times_s=[DAY_S / 2])
     many = {name: d.signatures for name, d in dispatchers().items()
-            if len({erased(signature) for signature in d.signatures}) > (2 if name in TWO_BY_DESIGN else 1)}
-    assert many == {}, many
-
-
-def erased(signature) -> tuple:
-    """A signature with what is not an option erased: a literal constant's type (a constant
-    argument compiles for ``Literal[int](0)`` beside ``int64``)."""
-    from numba.core import types
-
-    return tuple(types.unliteral(t) for t in signature)
+            if len(d.signatures) > (2 if name in TWO_BY_DESIGN else 1)}
+    assert many == {}, many  # a Literal[int] or Literal[bool] argument counts: pass np.int64 / np.bool_
 
 
 def test_no_sward_is_of_the_one_sward_type():
