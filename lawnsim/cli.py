@@ -526,7 +526,8 @@ def _add_grow_command(commands) -> None:
                       help="interval of the height samples, e.g. 1h or 15m (default 1h)")
     grow.add_argument("--runs", type=_whole(1), default=1, help="independent runs (default %(default)s)")
     grow.add_argument("--seed", type=_whole(0), default=None, help="master seed (default: fresh, printed)")
-    grow.add_argument("--n", type=_whole(1), default=DEFAULT_N, help="pixels per metre (default %(default)s)")
+    grow.add_argument("--n", type=_whole(1), default=None, help=f"pixels per metre (default {DEFAULT_N}, or the "
+                      "fewest above it that put a whole number in a cell of the map, as simulate's)")
     grow.add_argument("--v", type=_positive("m/s"), default=MOWER_SPEED, help="speed [m/s] (default %(default)s)")
     add_cli_options(grow, ("cutting_width",), defaults={"cutting_width": DEFAULT_CUTTING_WIDTH})  # the disc's
     battery = grow.add_mutually_exclusive_group()
@@ -579,8 +580,10 @@ def _temperatures(path: Path) -> list[float]:
 def _grow(args) -> str:
     from .files import write_table
     from .growth import Grass, Schedule, grow, hours_for_share, hours_summary, steady_state
+    from .options import OPTIONS
 
     [(_, ground)] = _read_maps([args.map], args.cell)
+    args.n = OPTIONS["n"].value_for(args.n, ground)  # the map's default n, as simulate's (it is printed)
     lines = []
     if args.table is not None and args.table.parent and not args.table.parent.is_dir():
         raise UsageError(f"--table {args.table}: the folder {args.table.parent} does not exist")

@@ -49,14 +49,16 @@ from ._kernels.records import Growth
 from ._kernels.weeks import GrowthOut, batch_grow, growth_runs
 from .battery import Battery
 from .coverage import lawn_pixels
-from .defaults import DEFAULT_CUTTING_WIDTH, DEFAULT_N, MAX_REDRAWS, MOWER_SPEED
+from .defaults import (DEFAULT_CUTTING_HEIGHT_MM, DEFAULT_CUTTING_WIDTH, DEFAULT_GROWTH_MM_PER_DAY,
+                       DEFAULT_MAX_HEIGHT_MM, MAX_REDRAWS, MOWER_SPEED)
 from .driving import driving_settings
 from .inputs import (
     behaviour_record, call_kernel, check_max_redraws, check_memory, check_parameters, ground_record, kernel_space,
     machine_record, motion_record, plan_record, trapped_error,
 )
 from .maps import GroundMap
-from .options import DRIVING_OPTIONS, OPTIONS, takes_driving_options
+from .options import (DRIVING_OPTIONS, GRASS_OPTIONS, OPTIONS, RUN_OPTIONS, SCHEDULE_OPTIONS, Range,
+                      check_options, takes_driving_options)
 from .progress import progress_bar
 from .mower import mower_settings
 from .planning import distance_tree
@@ -70,9 +72,6 @@ __all__ = [
 
 DAY_S = DAY  # [s]
 WEEK_S = 7 * DAY_S
-DEFAULT_GROWTH_MM_PER_DAY = 5.3  # UNL TurfiNfo's goal rate, 1.5 in/week (docs/sources.md 3.1)
-DEFAULT_CUTTING_HEIGHT_MM = 30.0  # robotic-mower practice 30-40 mm (docs/sources.md 3.3)
-DEFAULT_MAX_HEIGHT_MM = 150.0  # an assumption: no published maximum uncut height (docs/sources.md 3.4)
 ONE_THIRD = 1.5  # the one-third rule: cut again before the grass is 1.5 x the cutting height
 COOL_SEASON_OPTIMUM_C = 20.0  # PACE Turf, cool-season (C3) grasses (docs/sources.md 3.5)
 COOL_SEASON_SPREAD_C = 5.5
@@ -178,17 +177,18 @@ class Grass:
 
     def __post_init__(self):
         set_ = object.__setattr__
-        set_(self, "growth_mm_per_day", _number("growth_mm_per_day", self.growth_mm_per_day, low=0.0))
-        set_(self, "cutting_height_mm", _number("cutting_height_mm", self.cutting_height_mm, low=0.0, strict=True))
+        for name, value in check_options({name: getattr(self, name) for name in GRASS_OPTIONS}).items():
+            set_(self, name, value)
         cut = self.cutting_height_mm
-        set_(self, "max_height_mm", _number("max_height_mm", self.max_height_mm, low=cut, strict=True))
-        if self.start_height_mm is not None:
-            start = _number("start_height_mm", self.start_height_mm, low=cut)
-            if start > self.max_height_mm:
-                raise ValueError(f"start_height_mm must be <= max_height_mm = {self.max_height_mm:g}, got {start:g}")
-            set_(self, "start_height_mm", start)
-        set_(self, "optimum_c", _number("optimum_c", self.optimum_c))
-        set_(self, "spread_c", _number("spread_c", self.spread_c, low=0.0, strict=True))
+        if self.max_height_mm <= cut:
+            raise ValueError(f"max_height_mm must be > {cut:g}, got {self.max_height_mm:g}")
+        start = self.start_height_mm
+        if start is not None and start < cut:
+            raise ValueError(f"start_height_mm must be >= {cut:g}, got {start:g}")
+        if start is not None and start > self.max_height_mm:
+            raise ValueError(f"start_height_mm must be <= max_height_mm = {self.max_height_mm:g}, got {start:g}")
+        set_(self, "optimum_c", _number("optimum_c", self.optimum_c, Range()))
+        set_(self, "spread_c", _number("spread_c", self.spread_c, Range(0.0, low_open=True)))
         if self.temperatures_c is not None:
             try:
                 temps = np.asarray(self.temperatures_c, dtype=float)
@@ -267,15 +267,9 @@ class Schedule:
     days: tuple = field(default=tuple(range(7)))
 
     def __post_init__(self):
-        hours = _number("hours_per_day", self.hours_per_day, low=0.0, strict=True)
-        if hours > 24:
-            raise ValueError(f"hours_per_day must be <= 24, got {hours:g}")
-        start = _number("start_hour", self.start_hour, low=0.0)
-        if start >= 24:
-            raise ValueError(f"start_hour must be < 24, got {start:g}")
-        object.__setattr__(self, "hours_per_day", hours)
-        object.__setattr__(self, "start_hour", start)
-        object.__setattr__(self, "days", parse_days(self.days))
+        for name, value in check_options({name: getattr(self, name) for name in ("hours_per_day", "start_hour")}).items():
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "days", OPTIONS["days"].check(self.days, "days:"))  # days: 'x' is not a weekday
 
     @property
     def days_mask(self) -> int:
@@ -363,15 +357,13 @@ def days_label(days) -> str:
     return ",".join(runs)
 
 
-def _number(name, value, low=None, strict=False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
-    if low is not None and (value < low or (strict and value == low)):
-        raise ValueError(f"{name} must be {'>' if strict else '>='} {low:g}, got {value:g}")
-    return value
+def _number(name: str, value, bounds: Range) -> float:
+    """``value`` checked against ``bounds`` in the options' words (``name must be >= 0, got -1``), for the
+    arguments that are not options of the model (quantiles, thresholds, the share sought)."""
+    try:
+        return bounds.check(value)
+    except (TypeError, ValueError) as err:
+        raise type(err)(f"{name} {err}") from None
 
 
 # -- runs ---------------------------------------------------------------------------------------
@@ -457,7 +449,7 @@ def grow(
     runs: int = 1,
     seed: int | None = None,
     seeds=None,
-    n: int = DEFAULT_N,
+    n: int | None = None,
     v: float = MOWER_SPEED,
     strategy: str = "random",
     cutting_width: float = DEFAULT_CUTTING_WIDTH,
@@ -502,7 +494,8 @@ def grow(
         The runs' own seeds instead (``runs`` and ``seed`` are then not used): ``seeds=[s]``
         repeats the run whose ``seed`` column is ``s``.
     n, v, strategy, cutting_width, battery, max_redraws
-        As in :func:`lawnsim.simulate` (the strategy must have an exact form).
+        As in :func:`lawnsim.simulate` (the strategy must have an exact form); ``n=None`` is the
+        map's default, as there (5 pixels a metre, 10 for a map of 0.1 m cells).
     dt, cutting_model
         Only ``None`` (exact motion) and ``"disc"``: growth runs no other mower. They are
         taken so that the options of a preset (:meth:`lawnsim.mowers.MowerPreset.options`)
@@ -556,11 +549,11 @@ BASE_COLUMNS = ("strategy", "cutting_model", "cutting_width", "battery_run_min",
 """The columns of :meth:`lawnsim.mower.Mower.columns` that every mower has (the rest: options not at their defaults)."""
 
 MOWER_OPTIONS = {
-    "n": DEFAULT_N, "v": MOWER_SPEED, "strategy": "random", "cutting_width": DEFAULT_CUTTING_WIDTH, "battery": True,
-    "max_redraws": MAX_REDRAWS, "dt": None, "cutting_model": "disc",
-    **{name: OPTIONS[name].default for name in ("body_radius", "edge_every", *DRIVING_OPTIONS)},
+    **{name: OPTIONS[name].default for name in RUN_OPTIONS},
+    "dt": None, "cutting_model": "disc", "cutting_width": DEFAULT_CUTTING_WIDTH, "battery": True,  # growth's mower
 }
-"""The mower's keyword arguments of :func:`grow` (and :func:`hours_for_share`) and their defaults."""
+"""The mower's keyword arguments of :func:`grow` (and :func:`hours_for_share`) and their defaults: the
+schema's (:data:`lawnsim.options.RUN_OPTIONS`), but for the realistic mower that growth runs."""
 
 
 def growth_mower(dt, cutting_model, cutting_width, battery, strategy, body_radius, edge_every, **driving):
@@ -605,7 +598,7 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     runs = len(seeds)
     days = int(math.ceil(duration_s / DAY_S))
     growth = grass.record(days)
-    sample_every_s = _number("sample_every_s", sample_every_s, low=0.0, strict=True)
+    sample_every_s = OPTIONS["sample_every_s"].check(sample_every_s)
     if duration_s / sample_every_s > MAX_SAMPLES:
         raise ValueError(f"sample_every_s = {sample_every_s:g} s gives {duration_s / sample_every_s:.3g} samples; "
                          f"the limit is {MAX_SAMPLES:,}")
@@ -617,12 +610,12 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     snap = np.full(len(all_t), -1, dtype=np.int64)
     snap[np.searchsorted(all_t, frames)] = np.arange(len(frames))
     one_third = grass.one_third_height_mm
-    extra = sorted({_number("thresholds_mm", h, low=0.0) for h in np.atleast_1d(np.asarray(thresholds_mm, float))})
+    extra = sorted({_number("thresholds_mm", h, Range(0.0)) for h in np.atleast_1d(np.asarray(thresholds_mm, float))})
     thresholds = np.array([one_third, *[h for h in extra if h != one_third]], dtype=np.float64)
-    quantiles = np.array(sorted({_number("quantiles", q, low=0.0) for q in np.atleast_1d(quantiles)}), dtype=float)
+    quantiles = np.array(sorted({_number("quantiles", q, Range(0.0)) for q in np.atleast_1d(quantiles)}), dtype=float)
     if quantiles.size and quantiles[-1] > 1:
         raise ValueError(f"quantiles must lie in [0, 1], got {quantiles[-1]:g}")
-    window_start_s = _number("window_start_s", window_start_s, low=0.0)
+    window_start_s = OPTIONS["window_start_s"].check(window_start_s)
     if window_start_s >= duration_s:
         raise ValueError(f"window_start_s must be < duration_s = {duration_s:g}, got {window_start_s:g}")
     hours = np.full(runs, schedule.hours_per_day) if hours is None else np.asarray(hours, dtype=float)
@@ -852,18 +845,15 @@ def hours_for_share(
         answer). ``attrs`` holds ``master_seed`` and ``evaluations`` (the list of every
         (run, hours, statistic) tried).
     """
-    share = _number("share", share, low=0.0, strict=True)
-    if share > 1:
-        raise ValueError(f"share must be <= 1, got {share:g}")
+    share = _number("share", share, Range(0.0, 1.0, low_open=True))
     if statistic not in STATISTICS:
         raise ValueError(f"statistic must be one of {', '.join(STATISTICS)}; got {statistic!r}")
-    lo, hi = (_number("hours_range", h, low=0.0) for h in hours_range)
+    lo, hi = (_number("hours_range", h, Range(0.0)) for h in hours_range)
     if not 0 <= lo < hi <= 24:
         raise ValueError(f"hours_range must satisfy 0 <= low < high <= 24, got ({lo:g}, {hi:g})")
-    if isinstance(steps, bool) or not isinstance(steps, numbers.Integral) or steps < 0:
-        raise ValueError(f"steps must be a whole number >= 0, got {steps!r}")
-    duration_s = _number("weeks", weeks, low=0.0, strict=True) * WEEK_S
-    burn_in_s = DAY_S * _number("burn_in_days", burn_in_days, low=0.0)
+    steps = _number("steps", steps, Range(0, whole=True))
+    duration_s = OPTIONS["weeks"].check(weeks) * WEEK_S
+    burn_in_s = DAY_S * OPTIONS["burn_in_days"].check(burn_in_days)
     master, seeds = run_seeds(seed, runs)
     schedule = Schedule(hi, start_hour, days)
     low = np.full(len(seeds), lo)

@@ -11,7 +11,6 @@ long run within a fraction of a second.
 from __future__ import annotations
 
 import math
-import numbers
 import os
 import queue
 import threading
@@ -23,12 +22,13 @@ from ._kernels.records import BOUNCE_CODES, TODAYS_DRIVING, Behaviour, Ground, M
 from .battery import no_home_tree
 from .body import Workspace, workspace
 from .coverage import lawn_pixel_count, pixels_per_cell
-from .defaults import DEFAULT_N, MAX_MOVES, MAX_PIXELS, MAX_REDRAWS_LIMIT, MAX_STEPS, MAX_TRAVEL_CELLS
+from .defaults import DEFAULT_N, MAX_MOVES, MAX_PIXELS, MAX_STEPS, MAX_TRAVEL_CELLS
 from .driving import chord_length_m
 from .edges import edge_route
 from .first_use import announce_compiling
 from .maps import GroundMap
 from .mower import Mower
+from .options import OPTIONS
 from .seeds import short_repr
 from .planning import distance_tree
 
@@ -75,7 +75,9 @@ class Parameters:
 
 
 def check_parameters(ground: GroundMap, duration_s, dt, n, v) -> Parameters:
-    """Validate simulation parameters and return them normalised.
+    """Validate simulation parameters and return them normalised: each by its option in
+    :data:`lawnsim.options.OPTIONS` (``n=None``: the map's default), then what joins them (the step
+    ``v*dt``, the steps, the pixels, the distance driven).
 
     Raises
     ------
@@ -84,26 +86,15 @@ def check_parameters(ground: GroundMap, duration_s, dt, n, v) -> Parameters:
     """
     if not isinstance(ground, GroundMap):
         raise TypeError(f"ground must be a GroundMap (see lawnsim.read_map), got {type(ground).__name__}")
-    duration_s = _real("duration_s", duration_s)
-    if duration_s < 0:
-        raise ValueError(f"duration_s must be >= 0, got {duration_s}")
-    if dt is not None:
-        dt = _real("dt", dt)
-        if dt <= 0:
-            raise ValueError(f"dt must be > 0 (or None for exact motion), got {dt}")
-    v = _real("v", v)
-    if v <= 0:
-        raise ValueError(f"v must be > 0, got {v}")
+    duration_s = OPTIONS["duration_s"].check(duration_s)
+    dt = OPTIONS["dt"].check(dt)
+    v = OPTIONS["v"].check(v)
     if dt is not None and not 0 < v * dt < math.inf:
         raise ValueError(
             f"the step v*dt = {v:g} m/s x {dt:g} s {'underflows to 0' if v * dt == 0 else 'overflows'}; "
             f"use a {'larger' if v * dt == 0 else 'smaller'} v or dt"
         )
-    if n is None:
-        n = default_pixels_per_metre(ground)
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
-        raise ValueError(f"n must be a whole number >= 1, got {short_repr(n)}")
-    n = int(n)
+    n = OPTIONS["n"].value_for(n, ground)
     k = pixels_per_cell(ground, n)
     pixels = ground.free.size * k * k
     if pixels > MAX_PIXELS:
@@ -145,25 +136,8 @@ def default_pixels_per_metre(ground: GroundMap) -> int:
 
 def check_max_redraws(max_redraws) -> int:
     """``max_redraws`` as an int: a whole number in ``[1, MAX_REDRAWS_LIMIT]`` (the kernels take an int64,
-    and a trapped robot must give up in bounded time)."""
-    if (isinstance(max_redraws, bool) or not isinstance(max_redraws, numbers.Integral)
-            or not 1 <= max_redraws <= MAX_REDRAWS_LIMIT):
-        raise ValueError(
-            f"max_redraws must be a whole number in [1, {MAX_REDRAWS_LIMIT:,}], got {short_repr(max_redraws)}"
-        )
-    return int(max_redraws)
-
-
-def _real(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a number, got {short_repr(value)}")
-    try:
-        value = float(value)
-    except OverflowError:  # an int beyond the float range, 10**400
-        raise ValueError(f"{name} must be finite, got {short_repr(value)}") from None
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
-    return value
+    and a trapped robot must give up in bounded time), by its option."""
+    return OPTIONS["max_redraws"].check(max_redraws)
 
 
 def memory_limit_bytes() -> int:

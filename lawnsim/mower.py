@@ -121,6 +121,7 @@ def mower_settings(cutting_model="point", cutting_width=None, battery=None, stra
     ValueError, TypeError
         For an option out of range, naming it.
     """
+    strategy = OPTIONS["strategy"].check(strategy)
     chosen = strategy if isinstance(strategy, Strategy) else get_strategy(strategy)
     if dt is None and not chosen.exact:
         raise ValueError(f"the {chosen.name} strategy needs a time step (dt), not exact motion")
@@ -130,12 +131,7 @@ def mower_settings(cutting_model="point", cutting_width=None, battery=None, stra
             raise ValueError("cutting_width applies to the disc cutting model only (use cutting_model='disc')")
     else:
         cutting_width = OPTIONS["cutting_width"].check(DEFAULT_CUTTING_WIDTH if cutting_width is None else cutting_width)
-    if battery is True:
-        battery = Battery()
-    elif battery is False:
-        battery = None
-    elif battery is not None and not isinstance(battery, Battery):
-        battery = Battery(*battery) if isinstance(battery, (tuple, list)) else Battery.parse(battery)
+    battery = OPTIONS["battery"].check(battery)
     body_radius = OPTIONS["body_radius"].check(body_radius)
     edge_every = OPTIONS["edge_every"].check(edge_every)
     driving = Driving() if driving is None else driving

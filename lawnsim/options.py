@@ -34,11 +34,14 @@ import numbers
 from dataclasses import dataclass
 from typing import Any, Callable
 
+from .defaults import (DEFAULT_CUTTING_HEIGHT_MM, DEFAULT_DT, DEFAULT_GROWTH_MM_PER_DAY, DEFAULT_MAX_HEIGHT_MM,
+                       MAX_REDRAWS, MAX_REDRAWS_LIMIT, MAX_RUNS, MOWER_SPEED, SEED_LIMIT)
 from .units import WITH_UNIT
 
 __all__ = [
-    "DRIVING_OPTIONS", "MOWER_OPTIONS", "OPTIONS", "OPTION_COLUMNS", "Option", "OptionError", "OptionTypeError",
-    "Slip", "add_cli_options", "markdown_table", "option_columns", "takes_driving_options",
+    "DRIVING_OPTIONS", "GRASS_OPTIONS", "MOWER_OPTIONS", "OPTIONS", "OPTION_COLUMNS", "Option", "OptionError",
+    "OptionTypeError", "RUN_OPTIONS", "SCHEDULE_OPTIONS", "Slip", "add_cli_options", "check_options", "markdown_table",
+    "option_columns", "takes_driving_options",
 ]
 
 MAX_WIDTH_M = 100.0  # [m] a cutting width or body radius beyond any mower; keeps pixel radii in int range
@@ -95,12 +98,20 @@ class Range:
         right = ")" if self.high_open or self.high == math.inf else "]"
         return f"{left}{_bound(self.low)}, {_bound(self.high)}{right}"
 
-    def check(self, value, typed: str | None = None) -> float | int:
+    def predicate(self) -> str:
+        """What a value must be: ``must lie in [0, 100]``, ``must be > 0``, ``must be a whole number >= 1``."""
+        whole = "a whole number " if self.whole else ""
+        if self.high == math.inf and self.low > -math.inf:  # a bound below only: the project's ">= 0", "> 0"
+            return f"must be {whole}{'>' if self.low_open else '>='} {_bound(self.low)}"
+        return f"must {'be a whole number in' if self.whole else 'lie in'} {self.text()}"
+
+    def check(self, value, typed: str | None = None, note: str = "") -> float | int:
         """``value`` as a float (an int when ``whole``), or the predicate that it breaks (``typed``: the
-        value as the user typed it, for the message)."""
+        value as the user typed it, for the message; ``note``: words after the predicate, such as
+        `` (or None for exact motion)``)."""
         if self.whole:
             if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-                raise OptionTypeError(f"must be a whole number in {self.text()}, got {shown(value)}")
+                raise OptionTypeError(f"{self.predicate()}{note}, got {shown(value)}")
             value = int(value)
         else:
             if isinstance(value, bool) or not isinstance(value, numbers.Real):
@@ -113,8 +124,7 @@ class Range:
                 raise OptionError(f"must be finite, got {shown(value)}")
         if (value < self.low or value > self.high or (self.low_open and value == self.low)
                 or (self.high_open and value == self.high)):
-            raise OptionError(f"must {'be a whole number in' if self.whole else 'lie in'} {self.text()}, "
-                              f"got {typed or shown(value)}")
+            raise OptionError(f"{self.predicate()}{note}, got {typed or shown(value)}")
         return value
 
 
@@ -146,6 +156,16 @@ class Option:
         has no column of its own (or several, written by its owner).
     none : bool
         Whether ``None`` is a value (with the meaning in ``help``).
+    none_means : str
+        What ``None`` stands for, in a refusal's words: ``dt must be > 0 (or None for exact motion)``.
+    default_for : callable or None
+        The default that depends on the map: ``default_for(ground)`` (``n``: 5 pixels a metre, or
+        the fewest above 5 that put a whole number in a cell); the option's ``default`` is then
+        ``None``, "the map's".
+    required : bool
+        A value every call gives (``duration_s``): ``default`` is only an example.
+    kernel : str
+        How the value becomes a kernel field (:mod:`lawnsim._kernels.records`), for the docs.
     """
 
     name: str
@@ -157,6 +177,10 @@ class Option:
     metavar: str = ""
     column: str | None = None
     none: bool = False
+    none_means: str = ""
+    default_for: Callable | None = None
+    required: bool = False
+    kernel: str = ""
 
     @property
     def flag(self) -> str:
@@ -178,11 +202,17 @@ class Option:
             kind = OptionTypeError if isinstance(err, TypeError) else OptionError
             raise kind(f"{spelled or self.name} {err}") from None
 
+    def value_for(self, value, ground):
+        """``value`` checked, ``None`` replaced by the map's default (:attr:`default_for`)."""
+        if value is None and self.default_for is not None:
+            return self.check(self.default_for(ground))
+        return self.check(value)
+
     def _check(self, value):
         if value is None and self.none:
             return None
         if isinstance(self.values, Range):
-            return self.values.check(value)
+            return self.values.check(value, note=f" (or None for {self.none_means})" if self.none_means else "")
         if isinstance(self.values, tuple):
             if value not in self.values:
                 raise OptionError(f"must be one of {', '.join(self.values)}; got {shown(value)}")
@@ -291,6 +321,58 @@ def _turn_speed(value):
     return None if speed == 0.0 else speed
 
 
+def _pixels_per_metre(ground) -> int:
+    """the map's: 5, or the fewest above it that put a whole number of pixels in a cell"""
+    from .inputs import default_pixels_per_metre  # NumPy's side of the package: only when a map is given
+
+    return default_pixels_per_metre(ground)
+
+
+def _strategy(value):
+    """a name of lawnsim.STRATEGIES (lawnsim strategies lists them)"""
+    from .strategies import Strategy, get_strategy  # the registry: NumPy's side of the package
+
+    if isinstance(value, Strategy):
+        return value
+    if not isinstance(value, str):
+        raise OptionTypeError(f"must be a strategy's name, got {shown(value)}")
+    try:
+        get_strategy(value)
+    except ValueError as err:  # "unknown strategy 'x'; choose one of ...": said under the option's name
+        raise OptionError(f"must be one of {str(err).partition('choose one of ')[2]}; got {shown(value)}") from None
+    return value
+
+
+def _battery(value):
+    """RUN_MIN,CHARGE_MIN [min], e.g. 70,60; true for the default one (70,60); none"""
+    from .battery import Battery  # NumPy's side of the package
+
+    if value is None or value is False:
+        return None
+    if value is True:
+        return Battery()
+    if isinstance(value, Battery):
+        return value
+    try:
+        if isinstance(value, str):
+            return Battery.parse(value)
+        if isinstance(value, (tuple, list)) and len(value) == 2:
+            return Battery(*value)
+    except ValueError as err:  # "battery run_min must be > 0 min": the option's own name, once
+        raise OptionError(str(err).removeprefix("battery ")) from None
+    raise OptionTypeError(f"must be a lawnsim.Battery, (run_min, charge_min), True/False or None, got {shown(value)}")
+
+
+def _days(value):
+    """weekdays: mon-fri, mon,wed,fri, all, or numbers 0-6 (0 = Monday)"""
+    from .growth import parse_days  # NumPy's side of the package
+
+    try:
+        return parse_days(value)
+    except (TypeError, ValueError) as err:  # "days: 'x' is not a weekday": the option's own name, once
+        raise type(err)(str(err).removeprefix("days: ").removeprefix("days ")) from None
+
+
 _OPTIONS = (
     Option("cutting_model", "cutter", "", "point: the pixel of each trace point (the seed model); disc: every "
            "pixel whose centre comes within cutting_width/2 of the path", "point", ("point", "disc"),
@@ -321,6 +403,57 @@ _OPTIONS = (
     Option("turn_speed", "driving", "deg/s", "rotation speed [deg/s] of turns at bounces and random turns, which "
            "then take time standing still (default: instant)", None, _turn_speed, "DEG_PER_S", "turn_speed_deg_s",
            none=True),
+    # the run: its length, its motion, its strategy and battery, its seeds
+    Option("duration_s", "motion", "s", "simulated time [s] of a run, charging and driving home included", 7200.0,
+           Range(0.0), "SECONDS", "duration_s", required=True, kernel="Motion.duration_s; steps round(duration_s/dt)"),
+    Option("dt", "motion", "s", "time step [s]: a run has round(duration_s/dt) steps of v*dt; none: exact motion, "
+           "straight to the wall", DEFAULT_DT, Range(0.0, low_open=True), "S", "dt", none=True,
+           none_means="exact motion", kernel="Motion.dt [s], Motion.exact"),
+    Option("n", "motion", "1/m", "pixels per metre of the coverage map; n x cell size must be a whole number (default: "
+           "5, or the fewest above 5 that put a whole number of pixels in a cell of the map: 10 for 0.1 m)", None,
+           Range(1, whole=True), "N", "n", none=True, default_for=_pixels_per_metre, kernel="Machine.n (pixels a cell)"),
+    Option("v", "motion", "m/s", "speed [m/s]", MOWER_SPEED, Range(0.0, low_open=True), "M_PER_S", "v",
+           kernel="Motion.v [cells/s]"),
+    Option("strategy", "strategy", "", "movement strategy: random (the seed model), spiral, boustrophedon, greedy "
+           "(lawnsim strategies lists them)", "random", _strategy, "NAME", "strategy", kernel="Plan.rule, Plan.route"),
+    Option("battery", "battery", "min", "battery and charging station at the start: RUN_MIN,CHARGE_MIN [min] of "
+           "cutting and of charging, e.g. 70,60 (default none)", None, _battery, "RUN_MIN,CHARGE_MIN", none=True,
+           kernel="Machine.run, Machine.charge [s or steps]; Ground.home"),
+    Option("max_redraws", "motion", "", "blocked headings in a row after which the robot counts as trapped",
+           MAX_REDRAWS, Range(1, MAX_REDRAWS_LIMIT, whole=True), "COUNT", kernel="Motion.max_redraws"),
+    Option("seed", "runs", "", "seed of a run (simulate) or master seed of the runs (run_many, grow: run i has "
+           "lawnsim.run_seeds(seed, runs)[1][i]); none: a fresh one, kept in the result", None,
+           Range(0, SEED_LIMIT - 1, whole=True), "S", "seed", none=True),
+    Option("runs", "runs", "", "independent runs of a call", 1, Range(1, MAX_RUNS, whole=True), "R"),
+    # grass growth (lawnsim.grow, lawnsim.Grass)
+    Option("growth_mm_per_day", "grass", "mm/day", "growth rate [mm/day] of the grass (with temperatures: at the "
+           "optimum)", DEFAULT_GROWTH_MM_PER_DAY, Range(0.0), "MM_PER_DAY", "growth_mm_per_day",
+           kernel="Growth.rate [mm/s] a day"),
+    Option("cutting_height_mm", "grass", "mm", "the mower's cutting height [mm]; the one-third rule asks for at most "
+           "1.5 times it", DEFAULT_CUTTING_HEIGHT_MM, Range(0.0, low_open=True), "MM", "cutting_height_mm",
+           kernel="Growth.cut [mm]"),
+    Option("max_height_mm", "grass", "mm", "the cap [mm] on the grass's height, above the cutting height (an "
+           "assumption)", DEFAULT_MAX_HEIGHT_MM, Range(0.0, low_open=True), "MM", "max_height_mm",
+           kernel="Growth.cap [mm]"),
+    Option("start_height_mm", "grass", "mm", "the lawn's height [mm] at the start, between the cutting height and "
+           "the cap (default: the cutting height, just cut)", None, Range(0.0), "MM", "start_height_mm", none=True,
+           kernel="Growth.start [mm]"),
+    # the mowing timer (lawnsim.Schedule) and the growth runs' samples
+    Option("hours_per_day", "schedule", "h", "length [h] of the daily mowing window (mowing, driving home and "
+           "charging inside it)", 10.0, Range(0.0, 24.0, low_open=True), "H", "hours_per_day",
+           kernel="Schedule.length [s]"),
+    Option("start_hour", "schedule", "h", "when the window opens [h after midnight]; it may run past midnight", 9.0,
+           Range(0.0, 24.0, high_open=True), "H", "start_hour", kernel="Schedule.start [s]"),
+    Option("days", "schedule", "", "the days with a window (day 0 of a run, from t = 0 = midnight, is a Monday)",
+           tuple(range(7)), _days, "DAYS", "days", kernel="Schedule.days (a bit mask)"),
+    Option("sample_every_s", "samples", "s", "interval [s] of the lawn's height samples", 3600.0,
+           Range(0.0, low_open=True), "SECONDS"),
+    Option("window_start_s", "samples", "s", "start [s] of the window of the per-pixel height maps (a burn-in "
+           "before it)", 0.0, Range(0.0), "SECONDS"),
+    Option("burn_in_days", "samples", "d", "days left out at the start of a run before its steady state (hours_for_share)",
+           7.0, Range(0.0), "DAYS"),
+    Option("weeks", "samples", "weeks", "simulated weeks of each run of hours_for_share", 4.0,
+           Range(0.0, low_open=True), "WEEKS"),
 )
 OPTIONS: dict[str, Option] = {option.name: option for option in _OPTIONS}
 """Every option by its name, in the order of the docs and of ``--help``."""
@@ -331,6 +464,27 @@ DRIVING_OPTIONS = tuple(o.name for o in _OPTIONS if o.group == "driving")
 MOWER_OPTIONS = ("body_radius", "edge_every", *DRIVING_OPTIONS)
 """The options added to the realistic mower after the first tables: in a sweep's digest and a table's
 columns only where they are not at their defaults, so that the tables without them stay what they were."""
+
+RUN_OPTIONS = ("dt", "n", "v", "strategy", "cutting_model", "cutting_width", "battery", "max_redraws", *MOWER_OPTIONS)
+"""The options of a run of the mower that :func:`lawnsim.run_many` takes by value (a sweep spec's keys, with
+``duration_s``, ``checkpoints_s`` and ``runs``), in the order of a sweep's digest."""
+
+GRASS_OPTIONS = tuple(o.name for o in _OPTIONS if o.group == "grass")
+"""The fields of :class:`lawnsim.Grass` declared here (its temperatures are a series, not an option)."""
+
+SCHEDULE_OPTIONS = tuple(o.name for o in _OPTIONS if o.group == "schedule")
+"""The fields of :class:`lawnsim.Schedule`."""
+
+
+def check_options(values: dict, where: str | None = None) -> dict:
+    """Each of ``values`` (option name -> value) checked once by its :class:`Option`.
+
+    ``where`` spells the options for the message: ``None`` names each by itself (``body_radius must
+    ...``), ``"grid"`` gives ``grid.body_radius: must ...``.
+    """
+    return {name: OPTIONS[name].check(value, None if where is None else f"{where}.{name}:")
+            for name, value in values.items()}
+
 
 # the result tables' columns of MOWER_OPTIONS, in run_many's order (the driving options' first, as
 # lawnsim.driving.Driving.columns writes them; slip writes three), with their defaults
@@ -413,6 +567,10 @@ def markdown_table() -> str:
     for option in _OPTIONS:
         column = option.column or ("slip_rate_per_m, slip_length_m, slip_factor" if option.name == "slip" else "")
         default = "none" if option.default is None else shown(option.default).strip("'")
+        if option.default_for is not None:
+            default = "the map's"
+        elif option.required:
+            default = "required"
         flag = f"{option.flag} {option.metavar}".strip()
         rows.append(f"| `{option.name}` | `{flag}` | {option.unit} | {option.range_text()} | {default} | "
                     f"{f'`{column}`' if column else ''} | {option.help} |")

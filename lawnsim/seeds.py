@@ -17,10 +17,9 @@ import numbers
 
 import numpy as np
 
-__all__ = ["MAX_RUNS", "resolve_seed", "run_seeds"]
+from .defaults import MAX_RUNS, SEED_LIMIT  # declared with the other limits
 
-SEED_LIMIT = 2**32  # MT19937's legacy seeding takes a 32-bit integer
-MAX_RUNS = 1_000_000  # runs per call of run_many / compare_strategies: checked before anything is allocated
+__all__ = ["MAX_RUNS", "resolve_seed", "run_seeds"]
 
 
 def resolve_seed(seed: int | None) -> int:

@@ -59,7 +59,6 @@ import contextlib
 import dataclasses
 import functools
 import hashlib
-import inspect
 import itertools
 import json
 import math
@@ -75,10 +74,9 @@ from .battery import Battery
 from .experiments import DEFAULT_LEVELS, level_column, run_many
 from .files import atomic_write, read_table
 from .maps import GroundMap, MapError, read_map
-from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, option_columns
+from .options import DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, RUN_OPTIONS, Range, option_columns
 from .progress import progress_bar
 from .seeds import SEED_LIMIT, run_seeds
-from .strategies import STRATEGIES
 from .units import DurationError, parse_duration
 
 __all__ = [
@@ -105,16 +103,13 @@ TASK_SECONDS = 1.0  # target duration of one task [s]
 SECONDS_PER_STEP = {"point": 1.5e-8, "disc": 3.5e-7, "exact": 4.0e-8}
 # the realistic mower's later options (body, edge pass, driving): in the spec's digest and as table columns only
 # where a point sets them off their defaults, so that the sweeps and tables without them stay what they were
-RUN_OPTIONS = ("dt", "n", "v", "strategy", "cutting_model", "cutting_width", "battery", "max_redraws", *MOWER_OPTIONS)
-POINT_OPTIONS = (*RUN_OPTIONS, "duration_s", "checkpoints_s", "runs")
+POINT_OPTIONS = (*RUN_OPTIONS, "duration_s", "checkpoints_s", "runs")  # RUN_OPTIONS: lawnsim.options
 # run_many's per-point columns (the same on every row of a batch), in its order
 POINT_COLUMNS = (
     "map", "strategy", "cutting_model", "cutting_width", "battery_run_min", "battery_charge_min",
     "motion", "dt", "n", "v", "duration_s",
 )
-_RUN_MANY_DEFAULTS = {
-    name: p.default for name, p in inspect.signature(run_many).parameters.items() if name in RUN_OPTIONS
-}
+_RUN_MANY_DEFAULTS = {name: OPTIONS[name].default for name in RUN_OPTIONS}  # run_many's, from the schema
 _TASK_FILE = re.compile(r"^p(\d+)-r(\d+)-(\d+)\.parquet$")
 
 
@@ -324,32 +319,13 @@ def _options(options, where: str) -> dict:
 
 
 def _option(key: str, value, where: str):
-    """Check and normalise one option's value (battery -> Battery or None, times -> floats)."""
-    if key == "dt":
-        return None if value is None else _number(value, where, low=0.0, strict=True)
-    if key in OPTIONS:  # the mower's options (lawnsim.options)
+    """Check and normalise one option's value by the schema (:data:`lawnsim.options.OPTIONS`: battery ->
+    Battery or None, whole numbers -> ints); checkpoints here."""
+    if key in OPTIONS:
         try:
             return OPTIONS[key].check(value, spelled=f"{where}:")
         except (TypeError, ValueError) as err:
             raise SweepSpecError(str(err)) from None
-    if key == "v":
-        return _number(value, where, low=0.0, strict=True)
-    if key == "duration_s":
-        return _number(value, where, low=0.0)
-    if key in ("n", "runs", "max_redraws"):
-        return _whole(value, where, 1)
-    if key == "strategy":
-        if value not in STRATEGIES:
-            raise SweepSpecError(f"{where}: unknown strategy {value!r}; choose from {', '.join(STRATEGIES)}")
-        return value
-    if key == "battery":
-        if value is None or value is False:
-            return None
-        if value is True:
-            return Battery()
-        if isinstance(value, Battery):
-            return value
-        raise SweepSpecError(f"{where}: expected a lawnsim.Battery, True/False or None, got {value!r}")
     if key == "checkpoints_s":
         if isinstance(value, dict):
             unknown = [k for k in value if k not in ("every", "until")]
@@ -415,22 +391,20 @@ def _strides(seed_strides, axes) -> list[int]:
 
 
 def _number(value, where: str, low: float, strict: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise SweepSpecError(f"{where}: expected a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value) or value < low or (strict and value == low):
-        raise SweepSpecError(f"{where}: must be {'>' if strict else '>='} {low:g} and finite, got {value:g}")
-    return value
+    """A number ``>= low`` (``> low`` when ``strict``), in the options' words (:class:`lawnsim.options.Range`)."""
+    return _in_range(value, where, Range(low, low_open=strict))
 
 
 def _whole(value, where: str, low: int, high: int | None = None) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise SweepSpecError(f"{where}: expected a whole number, got {value!r}")
-    value = int(value)
-    if value < low or (high is not None and value > high):
-        span = f">= {low}" if high is None else f"in [{low}, {high}]"
-        raise SweepSpecError(f"{where}: must be {span}, got {value}")
-    return value
+    """A whole number in ``[low, high]``, in the options' words."""
+    return _in_range(value, where, Range(low, math.inf if high is None else high, whole=True))
+
+
+def _in_range(value, where: str, bounds: Range):
+    try:
+        return bounds.check(value)
+    except (TypeError, ValueError) as err:
+        raise SweepSpecError(f"{where}: {err}") from None
 
 
 def _levels(levels) -> tuple:

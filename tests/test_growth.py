@@ -222,9 +222,9 @@ def test_days_are_parsed(days, expected):
 
 
 @pytest.mark.parametrize(("kwargs", "message"), [
-    (dict(hours_per_day=0), "hours_per_day must be > 0"),
-    (dict(hours_per_day=25), "hours_per_day must be <= 24"),
-    (dict(hours_per_day=5, start_hour=24), "start_hour must be < 24"),
+    (dict(hours_per_day=0), r"hours_per_day must lie in \(0, 24\], got 0"),
+    (dict(hours_per_day=25), r"hours_per_day must lie in \(0, 24\], got 25"),
+    (dict(hours_per_day=5, start_hour=24), r"start_hour must lie in \[0, 24\), got 24"),
     (dict(hours_per_day=5, days="mon-frx"), "'frx' is not a weekday"),
     (dict(hours_per_day=5, days=[7]), "7 is not a weekday"),
 ])

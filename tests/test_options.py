@@ -10,8 +10,8 @@ import pytest
 import lawnsim
 from lawnsim import cli, growth, mowers, sweep
 from lawnsim.cli import main
-from lawnsim.options import (DRIVING_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, OptionError, OptionTypeError,
-                             Range, markdown_table)
+from lawnsim.options import (DRIVING_OPTIONS, GRASS_OPTIONS, MOWER_OPTIONS, OPTION_COLUMNS, OPTIONS, RUN_OPTIONS,
+                             SCHEDULE_OPTIONS, OptionError, OptionTypeError, Range, markdown_table)
 
 ROOT = Path(__file__).resolve().parent.parent
 API = (lawnsim.simulate, lawnsim.run_many, lawnsim.compare_strategies, lawnsim.grow)
@@ -47,7 +47,35 @@ def test_the_lists_that_name_options_are_the_schemas():
     assert sweep.MOWER_OPTIONS == MOWER_OPTIONS and mowers.DRIVING_OPTIONS == DRIVING_OPTIONS
     assert cli._PRESET_DESTS == ("n", "v", "cutting_model", "cutting_width", "battery", *MOWER_OPTIONS)
     assert {name: growth.MOWER_OPTIONS[name] for name in MOWER_OPTIONS} == {n: OPTIONS[n].default for n in MOWER_OPTIONS}
-    assert set(sweep.RUN_OPTIONS) >= set(OPTIONS)
+    assert sweep.RUN_OPTIONS == RUN_OPTIONS
+    assert set(RUN_OPTIONS) == {o.name for o in OPTIONS.values()
+                                if o.group in ("cutter", "body", "edge", "driving", "motion", "strategy", "battery")
+                                and not o.required}
+
+
+@pytest.mark.parametrize("function", [lawnsim.simulate, lawnsim.run_many, lawnsim.grow], ids=lambda f: f.__name__)
+def test_the_api_takes_the_schemas_run_options_with_their_defaults(function):
+    parameters = inspect.signature(function).parameters
+    defaults = growth.MOWER_OPTIONS if function is lawnsim.grow else {n: OPTIONS[n].default for n in RUN_OPTIONS}
+    assert {name: parameters[name].default for name in RUN_OPTIONS} == defaults
+
+
+def test_grass_and_schedule_fields_are_the_schemas():
+    assert lawnsim.Grass().growth_mm_per_day == OPTIONS["growth_mm_per_day"].default
+    for name in (*GRASS_OPTIONS, *SCHEDULE_OPTIONS):
+        assert OPTIONS[name].column == name
+    with pytest.raises(OptionError, match=r"^hours_per_day must lie in \(0, 24\], got 25$"):
+        lawnsim.Schedule(25)
+    with pytest.raises(OptionError, match=r"^cutting_height_mm must be > 0, got 0$"):
+        lawnsim.Grass(cutting_height_mm=0)
+
+
+def test_a_default_that_depends_on_the_map(simple, maps_dir):
+    garden = lawnsim.read_map(maps_dir / "real_garden.toml")
+    assert OPTIONS["n"].value_for(None, simple) == 5 and OPTIONS["n"].value_for(None, garden) == 10
+    assert OPTIONS["n"].value_for(7, garden) == 7
+    with pytest.raises(OptionError, match=r"^n must be a whole number >= 1, got 0$"):
+        OPTIONS["n"].value_for(0, garden)
 
 
 @pytest.mark.parametrize(("value", "spelled", "kind", "message"), [
@@ -133,7 +161,7 @@ def test_sweep_keys_are_checked_by_the_schema_naming_their_place(simple):
 
 
 def test_the_table_columns_of_the_options_are_declared_with_their_defaults():
-    columns = {o.column for o in OPTIONS.values() if o.column} - {"cutting_width", "cutting_model"}
+    columns = {OPTIONS[name].column for name in MOWER_OPTIONS if OPTIONS[name].column}
     assert columns | {"slip_rate_per_m", "slip_length_m", "slip_factor"} == set(OPTION_COLUMNS)
     assert OPTION_COLUMNS["body_radius"] == OPTIONS["body_radius"].default
 

@@ -380,16 +380,16 @@ BASE = 'runs = 2\nseed = 1\nduration = 60\n[maps]\ns = "{maps}/simple.csv"\n'
         ("runs = 2\nseed = 1\ndurations = 60\n", r"spec\.toml:3: durations: unknown key"),
         (BASE + "[options]\ndt = -1\n", r"spec\.toml:7: options\.dt: must be > 0"),
         (BASE + "[options]\nbattery = [70]\n", r"spec\.toml:7: options\.battery: expected \[run_min, charge_min\]"),
-        (BASE + '[grid]\ndt = [0.1, "fast"]\n', r"spec\.toml:7: grid\.dt: expected a number, got 'fast'"),
-        (BASE + '[grid]\nstrategy = ["random", "zigzag"]\n', r"spec\.toml:7: grid\.strategy: unknown strategy 'zigzag'"),
+        (BASE + '[grid]\ndt = [0.1, "fast"]\n', r"spec\.toml:7: grid\.dt: must be a number, got 'fast'"),
+        (BASE + '[grid]\nstrategy = ["random", "zigzag"]\n', r"spec\.toml:7: grid\.strategy: must be one of random, spiral, boustrophedon, greedy; got 'zigzag'"),
         (BASE + '[grid.model.a]\ncutting_modle = "disc"\n', r"spec\.toml:7: grid\.model\.a\.cutting_modle: unknown option"),
         (BASE + "[grid]\nn = []\n", r"spec\.toml:7: grid\.n: an axis needs at least one value"),
         ("seed_strides = { n = 1 }\n" + BASE, r"spec\.toml:1: seed_strides\.n: no such axis"),
-        (BASE.replace("runs = 2", "runs = 0"), r"spec\.toml:1: runs: must be >= 1, got 0"),
+        (BASE.replace("runs = 2", "runs = 0"), r"spec\.toml:1: runs: must be a whole number in \[1, 1,000,000\], got 0"),
         (BASE.replace("duration = 60", 'duration = "1 fortnight"'), r"spec\.toml:3: duration: not a time: '1 fortnight'"),
         (BASE.replace("duration = 60", "checkpoints = [30]"), r"point 0 \(map=s\): no duration"),
         ("checkpoints = [30, 90]\n" + BASE, r"point 0 \(map=s\): checkpoint 90 s is after the end, 60 s"),
-        (BASE.replace("seed = 1", "seed = -1"), r"spec\.toml:2: seed: must be in \[0, 4294967295\]"),
+        (BASE.replace("seed = 1", "seed = -1"), r"spec\.toml:2: seed: must be a whole number in \[0, 4,294,967,295\]"),
         ("runs = 2\nseed = [1\n", r"spec\.toml: invalid TOML: .*"),
         ("runs = 2\nseed = 1\n", r"spec\.toml: missing key 'maps'"),
     ],
@@ -408,7 +408,7 @@ def test_cli_bad_spec_is_one_line_and_exit_2(tmp_path, capsys):
     path.write_text((BASE + "[options]\nn = 0\n").format(maps=ROOT / "maps"))
     assert main(["sweep", str(path)]) == 2
     err = capsys.readouterr().err
-    assert err == f"lawnsim: error: {path}:7: options.n: must be >= 1, got 0\n"
+    assert err == f"lawnsim: error: {path}:7: options.n: must be a whole number >= 1, got 0\n"
 
 
 def test_cli_refuses_to_overwrite_a_sweep_and_a_missing_resume(spec_file, tmp_path, capsys):
