@@ -17,7 +17,7 @@ from pathlib import Path
 
 import lawnsim
 from lawnsim.body import _CACHE, workspace
-from lawnsim.inputs import check_parameters, ground_record, plan_record
+from lawnsim.inputs import check_parameters, prepare
 from lawnsim.mower import mower_settings
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -61,12 +61,12 @@ def main() -> None:
     params = check_parameters(ground, 86400, None, 10, 0.3)
     pieces = {
         "the body's grid (configuration space, station)": lambda: (_CACHE.clear(), workspace(ground, 10, 0.25)),
-        "the way home (distance tree over 81 000 cells)": lambda: ground_record(
-            ground, mower_settings("disc", 0.22, True, "random", None, 0.25), params),
-        "the edge pass's route": lambda: plan_record(
-            ground, params, mower_settings("disc", 0.22, None, "random", None, 0.25, 1)),
-        "the boustrophedon route on the body's grid": lambda: plan_record(
-            ground, params, mower_settings("disc", 0.22, None, "boustrophedon", None, 0.25)),
+        "the way home (distance tree over 81 000 cells)": lambda: prepare(
+            ground, params, mower_settings("disc", 0.22, True, "random", None, 0.25), 10_000).grounds,
+        "the edge pass's route": lambda: prepare(
+            ground, params, mower_settings("disc", 0.22, None, "random", None, 0.25, 1), 10_000).plan,
+        "the boustrophedon route on the body's grid": lambda: prepare(
+            ground, params, mower_settings("disc", 0.22, None, "boustrophedon", None, 0.25), 10_000).plan,
     }
     for label, work in pieces.items():
         work()

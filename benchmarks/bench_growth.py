@@ -32,9 +32,8 @@ from lawnsim._kernels import records
 from lawnsim._kernels.paths import path_buffer_size
 from lawnsim._kernels.walk import walk
 from lawnsim._kernels.weeks import GrowthOut, batch_grow, growth_runs
-from lawnsim.battery import home_tree
 from lawnsim.growth import DAY_S, Grass, Schedule, grow
-from lawnsim.inputs import check_parameters, machine_record, motion_record, plan_record
+from lawnsim.inputs import check_parameters, prepare
 from lawnsim.mower import mower_settings
 
 MAP = Path(__file__).resolve().parent.parent / "maps" / "small_house.csv"
@@ -59,13 +58,9 @@ class Runs:
     def __init__(self, ground, duration_s, schedule: Schedule, seed: int):
         params = check_parameters(ground, duration_s, None, 5, lawnsim.MOWER_SPEED)
         mower = mower_settings("disc", 0.22, True, "random", None)
-        c = ground.cell_size
+        run = prepare(ground, params, mower, 10_000, home=True)
         self.ground = ground
-        self.grounds = records.Ground(ground.free, ground.free, c, ground.start[0] / c, ground.start[1] / c,
-                                      home_tree(ground))
-        self.motion = motion_record(ground, params, 10_000)
-        self.machine = machine_record(ground, params, mower)
-        self.plan = plan_record(ground, params, mower)
+        self.grounds, self.motion, self.machine, self.plan = run.grounds, run.motion, run.machine, run.plan
         self.timer = schedule.record()
         self.seed = seed
         self.duration = duration_s

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .maps import GroundMap
-from .planning import distance_tree
+from .body import workspace
 from .seeds import short_repr
 
 __all__ = ["Battery", "home_tree", "no_home_tree"]
@@ -114,7 +114,7 @@ def home_tree(ground: GroundMap) -> np.ndarray:
         ``tree[y, x] = (next_x, next_y)``; ``(x, y)`` itself for the station
         square, ``(-1, -1)`` for obstacles and squares with no path home.
     """
-    return distance_tree(ground.free, ground.start_square).astype(np.int32)
+    return workspace(ground, None).home_tree()  # the map's cells: the point mower's grid, the station its start
 
 
 def no_home_tree() -> np.ndarray:

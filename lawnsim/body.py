@@ -31,6 +31,7 @@ from ._kernels.space import flood, squared_gaps
 from .coverage import pixels_per_cell
 from .maps import GroundMap
 from .options import OPTIONS
+from .planning import distance_tree
 
 __all__ = [
     "MAX_BODY_CELLS", "BodyError", "Workspace", "check_body_radius", "configuration_space", "cuttable_lawn", "workspace",
@@ -107,6 +108,11 @@ class Workspace:
     def to_metres(self, cells):
         """Positions in cells of this grid, in metres: ``x / split * map_cell``."""
         return np.asarray(cells, dtype=np.float64) / self.split * self.map_cell
+
+    def home_tree(self) -> np.ndarray:
+        """The way home: for every cell of this grid, the next cell ``(x, y)`` on a shortest path to the
+        station's cell (:func:`lawnsim.planning.distance_tree`), as ``int32`` (``(-1, -1)`` where none)."""
+        return distance_tree(self.free, self.station_cell).astype(np.int32)
 
     def ground_map(self, ground: GroundMap) -> GroundMap:
         """This grid as a :class:`GroundMap` in metres, for a route planner: without a body the map

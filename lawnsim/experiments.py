@@ -25,20 +25,7 @@ from .coverage import pixels_needed
 from .defaults import DEFAULT_DT, MAX_REDRAWS, MOWER_SPEED
 from .driving import driving_settings
 from .options import takes_driving_options
-from .inputs import (
-    behaviour_record,
-    call_kernel,
-    check_max_redraws,
-    check_memory,
-    check_parameters,
-    ground_record,
-    kernel_space,
-    lawn_pixels_of,
-    machine_record,
-    motion_record,
-    plan_record,
-    trapped_error,
-)
+from .inputs import PreparedRun, call_kernel, check_max_redraws, check_memory, check_parameters, prepare, trapped_error
 from .maps import GroundMap
 from .mower import mower_settings
 from .progress import progress_bar
@@ -148,7 +135,8 @@ def run_many(
     master, seeds = run_seeds(seed, runs) if seeds is None else (None, _explicit_seeds(seeds, runs, seed))
     times = _checkpoint_times(checkpoints_s, duration_s)
     levels = _levels(levels)
-    lawn_pixels = lawn_pixels_of(ground, params)
+    prepared = prepare(ground, params, model, max_redraws)
+    lawn_pixels = prepared.lawn_pixels
     level_pixels = np.array([pixels_needed(level, lawn_pixels) for level in levels], dtype=np.int64)
 
     runs = len(seeds)
@@ -156,15 +144,8 @@ def run_many(
     reached = np.full((runs, len(levels)), np.inf)
     status = np.zeros(runs, dtype=np.int64)
     final = np.zeros((runs, 2), dtype=np.float64)
-    rows, cols = ground.shape
-    pixels = rows * cols * params.pixels_per_cell**2
-    path_rows = 2 * (rows * cols + 2) if model.battery is not None else 0
-    check_memory({"the coverage maps of the runs in flight": _threads() * (pixels + 8 * lawn_pixels + 16 * path_rows),
-                  "the per-run results": runs * 8 * (len(times) + len(levels) + 4)},
-                 "use fewer runs per call, a smaller n or fewer threads")
-    if model.body_radius > 0.0:
-        _check_body_memory(ground, params, model, lawn_pixels)
-    batch = _batch_kernel(ground, params, model, times, level_pixels, max_redraws)
+    _check_batch_memory(prepared, runs, len(times) + len(levels))
+    batch = _batch_kernel(prepared, times, level_pixels)
     work = n_steps if n_steps is not None else round(duration_s / DEFAULT_DT)
     with _progress_bar(runs, progress, desc=f"{ground.name}, {runs} runs") as bar:
         for lo, hi in _chunks(runs, work):
@@ -173,7 +154,7 @@ def run_many(
     trapped = np.flatnonzero(status == records.TRAPPED)
     if trapped.size:
         r = trapped[0]
-        position = kernel_space(ground, params, model).to_metres(final[r])
+        position = prepared.to_metres(final[r])
         raise trapped_error(ground, position, v * (dt or 0.0), max_redraws, seed=int(seeds[r]))
     if np.any(status == records.TOO_MANY_MOVES):
         raise ValueError(f"a run made more than {2**31:,} straight moves before the end of its {duration_s:g} s: "
@@ -201,18 +182,16 @@ def run_many(
     return table
 
 
-def _batch_kernel(ground, params, model, times, level_pixels, max_redraws):
+def _batch_kernel(prepared: PreparedRun, times, level_pixels):
     """The parallel kernel for this model, as ``f(seeds, cut, reached, status, final)``.
 
     ``cut[r, c]`` receives the pixels cut by checkpoint ``c``; ``reached[r, l]``
     the time [s] at which level ``l`` is reached (``inf`` if never). Each call runs in a
     worker thread (:func:`lawnsim.inputs.call_kernel`), so Ctrl-C stops it at once.
     """
-    dt = params.dt
-    grounds = ground_record(ground, model, params)
-    motion = motion_record(ground, params, max_redraws, model)
-    machine = machine_record(ground, params, model)
-    if dt is not None and model.seed_model:  # the seed model's own, fastest kernel
+    dt = prepared.params.dt
+    grounds, motion, machine = prepared.grounds, prepared.motion, prepared.machine
+    if dt is not None and prepared.mower.seed_model:  # the seed model's own, fastest kernel
         checks = SeedChecks(np.array([round(t / dt) for t in times], dtype=np.int64), level_pixels)
 
         def run(seeds, cut, reached, status, final):
@@ -224,8 +203,7 @@ def _batch_kernel(ground, params, model, times, level_pixels, max_redraws):
 
         return run
 
-    plan = plan_record(ground, params, model)
-    behaviour = behaviour_record(ground, params, model)
+    plan, behaviour = prepared.plan, prepared.behaviour
     # a stepped checkpoint at t counts the steps up to round(t/dt): cut times <= round(t/dt)*dt
     checks = Checks(np.array([t if dt is None else round(t / dt) * dt for t in times], dtype=np.float64),
                     level_pixels)
@@ -255,15 +233,18 @@ def _explicit_seeds(seeds, runs, seed) -> np.ndarray:
     return np.array(values, dtype=np.uint32)
 
 
-def _check_body_memory(ground, params, model, lawn_pixels: int) -> None:
-    """Refuse a batch whose threads' buffers on a body's grid would not fit: each running run holds a
-    cut map (1 byte a cell), its cut times (8 bytes a lawn pixel) and, with a battery, the way home
-    (32 bytes a cell); the grid's shortest-path tree takes 8 bytes a cell more."""
-    cells = kernel_space(ground, params, model).free.size
-    battery = model.battery is not None
-    per_run = cells + 8 * lawn_pixels + (32 * cells if battery else 0)
-    check_memory({"the runs' buffers": _threads() * per_run, "the way home": 8 * cells if battery else 0},
-                 "use a smaller n or fewer threads (numba.set_num_threads)")
+def _check_batch_memory(prepared: PreparedRun, runs: int, per_run_results: int) -> None:
+    """Refuse a batch whose buffers would not fit: each run in flight (one a thread) holds a coverage map
+    (1 byte a pixel), its cut times (8 bytes a lawn pixel), on a body's grid a cut map (1 byte a cell)
+    and, with a battery, its path home (:attr:`lawnsim.inputs.PreparedRun.path_bytes`); the way home's
+    tree is shared; each run keeps ``per_run_results`` numbers and 4 more."""
+    shape = prepared.pixel_shape
+    per_run = shape[0] * shape[1] + 8 * prepared.lawn_pixels + prepared.path_bytes
+    if prepared.mower.body_radius > 0.0:
+        per_run += prepared.space.free.size
+    check_memory({"the coverage maps of the runs in flight": _threads() * per_run,
+                  "the way home": prepared.way_home_bytes, "the per-run results": runs * 8 * (per_run_results + 4)},
+                 "use fewer runs per call, a smaller n or fewer threads (numba.set_num_threads)")
 
 
 def _checkpoint_times(checkpoints_s, duration_s: float) -> list[float]:

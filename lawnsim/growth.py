@@ -44,7 +44,6 @@ import pandas as pd
 
 from ._kernels import records
 from ._kernels.growth import DAY
-from ._kernels.paths import path_buffer_size
 from ._kernels.records import Growth
 from ._kernels.weeks import GrowthOut, batch_grow, growth_runs
 from .battery import Battery
@@ -52,16 +51,11 @@ from .coverage import lawn_pixels
 from .defaults import (DEFAULT_CUTTING_HEIGHT_MM, DEFAULT_CUTTING_WIDTH, DEFAULT_GROWTH_MM_PER_DAY,
                        DEFAULT_MAX_HEIGHT_MM, MAX_REDRAWS, MOWER_SPEED)
 from .driving import driving_settings
-from .inputs import (
-    behaviour_record, call_kernel, check_max_redraws, check_memory, check_parameters, ground_record, kernel_space,
-    machine_record, motion_record, plan_record, trapped_error,
-)
+from .inputs import PreparedRun, call_kernel, check_max_redraws, check_memory, check_parameters, prepare, trapped_error
 from .maps import GroundMap
-from .options import (DRIVING_OPTIONS, GRASS_OPTIONS, OPTIONS, RUN_OPTIONS, SCHEDULE_OPTIONS, Range,
-                      check_options, takes_driving_options)
+from .options import GRASS_OPTIONS, OPTIONS, RUN_OPTIONS, Range, check_options, takes_driving_options
 from .progress import progress_bar
 from .mower import mower_settings
-from .planning import distance_tree
 from .seeds import resolve_seed, run_seeds
 
 __all__ = [
@@ -538,11 +532,13 @@ def grow(
     TrappedError
         If a run's mower is trapped.
     """
-    return _grow(ground, duration_s, schedule=schedule, grass=grass, runs=runs, seed=seed, seeds=seeds, n=n, v=v,
-                 strategy=strategy, cutting_width=cutting_width, battery=battery, sample_every_s=sample_every_s,
-                 thresholds_mm=thresholds_mm, quantiles=quantiles, window_start_s=window_start_s,
-                 frame_times_s=frame_times_s, progress=progress, max_redraws=max_redraws, hours=None, dt=dt,
-                 cutting_model=cutting_model, body_radius=body_radius, edge_every=edge_every, **driving)
+    prepared = _prepare_growth(
+        ground, duration_s, schedule=schedule, grass=grass, runs=runs, seed=seed, seeds=seeds, n=n, v=v,
+        strategy=strategy, cutting_width=cutting_width, battery=battery, sample_every_s=sample_every_s,
+        thresholds_mm=thresholds_mm, quantiles=quantiles, window_start_s=window_start_s, frame_times_s=frame_times_s,
+        max_redraws=max_redraws, dt=dt, cutting_model=cutting_model, body_radius=body_radius, edge_every=edge_every,
+        **driving)
+    return _run_growth(prepared, None, progress)
 
 
 BASE_COLUMNS = ("strategy", "cutting_model", "cutting_width", "battery_run_min", "battery_charge_min")
@@ -575,10 +571,31 @@ def growth_mower(dt, cutting_model, cutting_width, battery, strategy, body_radiu
                           driving_settings(**driving))
 
 
-def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strategy, cutting_width, battery,
-          sample_every_s, thresholds_mm, quantiles, window_start_s, frame_times_s, progress, max_redraws, hours, dt,
-          cutting_model, body_radius, edge_every, **driving):
-    """:func:`grow`, with ``hours`` [h], one window length per run (``None``: the schedule's for every run)."""
+@dataclass(frozen=True)
+class _GrowthRuns:
+    """A growth call checked and prepared once (:func:`_prepare_growth`): the runs of :func:`_run_growth`,
+    once for :func:`grow`, once a bisection step for :func:`hours_for_share`."""
+
+    prepared: PreparedRun
+    schedule: Schedule
+    grass: Grass
+    master: int | None
+    seeds: np.ndarray
+    days: int
+    growth: Growth
+    sample_t: np.ndarray
+    frames: np.ndarray
+    all_t: np.ndarray
+    snap: np.ndarray
+    thresholds: np.ndarray
+    quantiles: np.ndarray
+    window_start_s: float
+
+
+def _prepare_growth(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strategy, cutting_width, battery,
+                    sample_every_s, thresholds_mm, quantiles, window_start_s, frame_times_s, max_redraws, dt,
+                    cutting_model, body_radius, edge_every, **driving) -> _GrowthRuns:
+    """:func:`grow`'s arguments checked, each once, and its run prepared (:func:`lawnsim.inputs.prepare`)."""
     if not isinstance(schedule, Schedule):
         raise TypeError(f"schedule must be a lawnsim.growth.Schedule, got {type(schedule).__name__}")
     if not isinstance(grass, Grass):
@@ -618,31 +635,38 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     window_start_s = OPTIONS["window_start_s"].check(window_start_s)
     if window_start_s >= duration_s:
         raise ValueError(f"window_start_s must be < duration_s = {duration_s:g}, got {window_start_s:g}")
-    hours = np.full(runs, schedule.hours_per_day) if hours is None else np.asarray(hours, dtype=float)
 
-    rows, cols = ground.shape
-    k = params.pixels_per_cell
-    pixel_shape = (rows * k, cols * k)
-    pixels = pixel_shape[0] * pixel_shape[1]
+    # the timer sends the mower home when a window closes, battery or not: the way home always
+    prepared = prepare(ground, params, model, check_max_redraws(max_redraws), home=True)
+    pixels = prepared.pixel_shape[0] * prepared.pixel_shape[1]
     S, K, Q, M = len(all_t), len(thresholds), len(quantiles), len(frames)
-    event_rows = days * 64 + 16
-    space = kernel_space(ground, params, model)  # the map's cells, or the body's grid of one cell per pixel
     check_memory(
         {"the samples": 8 * runs * S * (2 + K + Q), "the per-pixel maps": 8 * runs * pixels * 2,
-         "the height frames": 8 * runs * M * pixels, "the events": 16 * runs * event_rows,
-         "the runs' own maps": 8 * 3 * pixels * min(runs, _threads()) + 16 * path_buffer_size(*space.shape)},
+         "the height frames": 8 * runs * M * pixels, "the events": 16 * runs * _event_rows(days),
+         "the runs' own maps": 8 * 3 * pixels * min(runs, _threads()) + prepared.path_bytes},
         "use fewer runs, a longer sample_every_s, fewer frame_times_s or a smaller n",
     )
-    max_redraws = check_max_redraws(max_redraws)
-    grounds = ground_record(ground, model, params)  # as simulate builds them
-    if model.battery is None:  # the timer sends the mower home when a window closes, battery or not
-        grounds = grounds._replace(home=distance_tree(space.free, space.station_cell).astype(np.int32))
-    motion = motion_record(ground, params, max_redraws, model)
-    machine = machine_record(ground, params, model)
-    plan = plan_record(ground, params, model)
-    behaviour = behaviour_record(ground, params, model)
-    batch = growth_runs(seeds, 3600.0 * hours, schedule.record(), growth, window_start_s, all_t, thresholds, quantiles,
-                        snap)
+    return _GrowthRuns(prepared, schedule, grass, master, seeds, days, growth, sample_t, frames, all_t, snap,
+                       thresholds, quantiles, window_start_s)
+
+
+def _event_rows(days: int) -> int:
+    """Room for a run's events at first: a few dozen a day (a longer list is run again with room for all)."""
+    return days * 64 + 16
+
+
+def _run_growth(g: _GrowthRuns, hours, progress) -> GrowthResult:
+    """The runs of a prepared growth call, with ``hours`` [h] one window length per run (``None``: the
+    schedule's for every run)."""
+    run, seeds = g.prepared, g.seeds
+    ground, params, model = run.ground, run.params, run.mower
+    runs = len(seeds)
+    hours = np.full(runs, g.schedule.hours_per_day) if hours is None else np.asarray(hours, dtype=float)
+    pixel_shape = run.pixel_shape
+    S, K, Q, M = len(g.all_t), len(g.thresholds), len(g.quantiles), len(g.frames)
+    event_rows = _event_rows(g.days)
+    batch = growth_runs(seeds, 3600.0 * hours, g.schedule.record(), g.growth, g.window_start_s, g.all_t,
+                        g.thresholds, g.quantiles, g.snap)
     while True:
         out = GrowthOut(
             np.zeros((runs, S)), np.zeros((runs, S)), np.zeros((runs, S, K)), np.zeros((runs, S, Q)),
@@ -650,27 +674,25 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
             np.zeros((runs, event_rows, 2)), np.zeros((runs, 3), dtype=np.int64), np.zeros(runs, dtype=np.int64),
             np.zeros((runs, 2)), np.zeros(runs, dtype=np.int64), np.zeros(1, dtype=np.uint8),
         )
-        _run_batch(grounds, motion, machine, plan, behaviour, batch, out, progress,
-                   desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
+        _run_batch(run, batch, out, progress, desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
         if np.any(out.status == records.EVENTS_FULL):
             event_rows = int(out.counter[:, records.N_EVENTS].max())
             continue
         break
-    final = space.to_metres(out.final)  # [m]
-    _raise_for_status(out, ground, seeds, max_redraws, final)
+    final = run.to_metres(out.final)  # [m]
+    _raise_for_status(out, ground, seeds, run.max_redraws, final)
 
     lawn = lawn_pixels(ground, params.n)
-    span = duration_s - window_start_s
+    span = params.duration_s - g.window_start_s
     mean_map = np.where(lawn, out.area / span, np.nan)
     max_map = np.where(lawn, out.peak, np.nan)
-    frames_mm = out.maps
-    is_sample = np.isin(all_t, sample_t)
-    table = _samples_table(ground, model, params, schedule, grass, hours, seeds, all_t, is_sample, out, thresholds,
-                           quantiles)
-    table.attrs.update(master_seed=master, lawn_pixels=int(lawn.sum()), window_start_s=window_start_s)
+    is_sample = np.isin(g.all_t, g.sample_t)
+    table = _samples_table(ground, model, params, g.schedule, g.grass, hours, seeds, g.all_t, is_sample, out,
+                           g.thresholds, g.quantiles)
+    table.attrs.update(master_seed=g.master, lawn_pixels=int(lawn.sum()), window_start_s=g.window_start_s)
     events = [out.events[r, : out.counter[r, records.N_EVENTS]].copy() for r in range(runs)]
-    return GrowthResult(table, mean_map, max_map, frames, frames_mm, events, final, ground, grass, schedule,
-                        params.n, duration_s, window_start_s, seeds)
+    return GrowthResult(table, mean_map, max_map, g.frames, out.maps, events, final, ground, g.grass, g.schedule,
+                        params.n, params.duration_s, g.window_start_s, seeds)
 
 
 def _times(name, values, duration_s) -> np.ndarray:
@@ -687,15 +709,15 @@ def _threads() -> int:
     return numba.get_num_threads()
 
 
-def _run_batch(grounds, motion, machine, plan, behaviour, batch, out, progress, desc):
+def _run_batch(run: PreparedRun, batch, out, progress, desc):
     """One call of the parallel kernel, with a progress bar fed by the samples the runs have taken."""
     total = len(batch.seeds) * len(batch.sample_t)
     with progress_bar(total, progress, desc, "sample", delay=2.0, leave=False) as bar:
         def poll():
             bar.update(int(out.progress.sum()) - bar.n)
 
-        call_kernel(batch_grow, grounds, motion, machine, plan, behaviour, batch, out, stop=out.stop,
-                    poll=poll if progress else None)
+        call_kernel(batch_grow, run.grounds, run.motion, run.machine, run.plan, run.behaviour, batch, out,
+                    stop=out.stop, poll=poll if progress else None)
         poll()
 
 
@@ -854,26 +876,24 @@ def hours_for_share(
     steps = _number("steps", steps, Range(0, whole=True))
     duration_s = OPTIONS["weeks"].check(weeks) * WEEK_S
     burn_in_s = DAY_S * OPTIONS["burn_in_days"].check(burn_in_days)
-    master, seeds = run_seeds(seed, runs)
     schedule = Schedule(hi, start_hour, days)
-    low = np.full(len(seeds), lo)
-    high = np.full(len(seeds), hi)
-    achieved = np.full(len(seeds), np.nan)
-    evaluations = []
-
     options = dict(MOWER_OPTIONS)
     unknown = set(mower) - set(options)
     if unknown:
         raise TypeError(f"hours_for_share got an unexpected keyword argument {sorted(unknown)[0]!r}")
     options.update(mower)
-    model = growth_mower(**{key: options[key] for key in ("dt", "cutting_model", "cutting_width", "battery",
-                                                            "strategy", "body_radius", "edge_every")},
-                         **{key: options[key] for key in DRIVING_OPTIONS})
+    # checked and prepared once: every step runs the same mower on the same map, only the hours change
+    prepared = _prepare_growth(ground, duration_s, schedule=schedule, grass=grass, runs=runs, seed=seed, seeds=None,
+                               sample_every_s=sample_every_s, thresholds_mm=(), quantiles=(), window_start_s=0.0,
+                               frame_times_s=(), **options)
+    master, seeds, model = prepared.master, prepared.seeds, prepared.prepared.mower
+    low = np.full(len(seeds), lo)
+    high = np.full(len(seeds), hi)
+    achieved = np.full(len(seeds), np.nan)
+    evaluations = []
 
     def evaluate(hours):
-        result = _grow(ground, duration_s, schedule=schedule, grass=grass, runs=len(seeds), seed=master, seeds=None,
-                       sample_every_s=sample_every_s, thresholds_mm=(), quantiles=(), window_start_s=0.0,
-                       frame_times_s=(), progress=progress, hours=hours, **options)
+        result = _run_growth(prepared, hours, progress)
         stats = steady_state(result.samples, burn_in_s)[statistic].to_numpy()
         evaluations.extend(zip(range(len(seeds)), hours.tolist(), stats.tolist()))
         return stats

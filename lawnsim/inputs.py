@@ -10,6 +10,7 @@ long run within a fraction of a second.
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import queue
@@ -18,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._kernels.paths import path_buffer_size
 from ._kernels.records import BOUNCE_CODES, TODAYS_DRIVING, Behaviour, Ground, Machine, Motion, Plan
 from .battery import no_home_tree
 from .body import Workspace, workspace
@@ -30,12 +32,10 @@ from .maps import GroundMap
 from .mower import Mower
 from .options import OPTIONS
 from .seeds import short_repr
-from .planning import distance_tree
 
 __all__ = [
-    "MemoryLimitError", "Parameters", "TrappedError", "behaviour_record", "call_kernel", "check_memory",
-    "check_parameters", "check_max_redraws", "ground_record", "kernel_space", "machine_record", "motion_record",
-    "plan_record", "trapped_error",
+    "MemoryLimitError", "Parameters", "PreparedRun", "TrappedError", "behaviour_record", "call_kernel", "check_memory",
+    "check_parameters", "check_max_redraws", "machine_record", "plan_record", "prepare", "trapped_error",
 ]
 
 MIN_SPIRAL_PITCH_CELLS = 1e-6  # the spiral's angle steps divide by its pitch: below this they lose all precision
@@ -168,36 +168,110 @@ def check_memory(needs: dict[str, int], advice: str) -> None:
 # -- the kernels' records ---------------------------------------------------------------------
 
 
-def kernel_space(ground: GroundMap, params: Parameters | None, mower: Mower | None) -> Workspace:
-    """The grid the kernels move the mower's centre on (:func:`lawnsim.body.workspace`): the map's
-    cells for a point mower, the body's configuration space at one cell per pixel with a body."""
-    body = 0.0 if mower is None else mower.body_radius
-    return workspace(ground, None if params is None else params.n, body)
+class PreparedRun:
+    """A checked model on a map, made once into what the kernels take.
+
+    :func:`prepare` builds it; :func:`lawnsim.simulate`, :func:`lawnsim.run_many`,
+    :func:`lawnsim.grow` (and :func:`lawnsim.hours_for_share` across all its steps) and the
+    sweeps' tasks (through ``run_many``) read their records, buffers' sizes and memory needs
+    from it, so that each is computed once a call, by one recipe.
+
+    Attributes
+    ----------
+    ground : GroundMap
+    params : Parameters
+    mower : Mower
+    max_redraws : int
+    space : Workspace
+        The grid the kernels move the mower's centre on (:func:`lawnsim.body.workspace`): the
+        map's cells for a point mower, the body's configuration space at one cell per pixel.
+    home : bool
+        Whether the kernels get the way home (a battery, or a timer that sends the mower home).
+    path_rows : int
+        Rows of the way home's path buffer (:func:`lawnsim._kernels.paths.path_buffer_size`), 0
+        without a way home.
+
+    The lawn's pixels (:attr:`lawn_pixels`) and the five records (:attr:`grounds`, :attr:`motion`, :attr:`machine`, :attr:`plan`,
+    :attr:`behaviour`) are built on first use (the seed model's kernel takes three), once.
+    """
+
+    def __init__(self, ground: GroundMap, params: Parameters, mower: Mower, max_redraws: int, home: bool):
+        self.ground, self.params, self.mower, self.max_redraws = ground, params, mower, max_redraws
+        self.space = workspace(ground, params.n, mower.body_radius)
+        self.home = bool(home)
+        self.path_rows = path_buffer_size(*self.space.shape) if self.home else 0
+
+    @functools.cached_property
+    def lawn_pixels(self) -> int:
+        """Lawn pixels of the coverage map."""
+        return lawn_pixel_count(self.ground, self.params.n)
+
+    @property
+    def pixel_shape(self) -> tuple[int, int]:
+        """Shape of the coverage map: ``(rows * k, cols * k)`` for ``k`` pixels a cell."""
+        rows, cols = self.ground.shape
+        return rows * self.params.pixels_per_cell, cols * self.params.pixels_per_cell
+
+    @property
+    def way_home_bytes(self) -> int:
+        """Memory [bytes] of the way home: its shortest-path tree (8 bytes a cell of the kernels' grid)."""
+        return 8 * self.space.free.size if self.home else 0
+
+    @property
+    def path_bytes(self) -> int:
+        """Memory [bytes] of one run's path buffer home (16 bytes a row)."""
+        return 16 * self.path_rows
+
+    @functools.cached_property
+    def grounds(self) -> Ground:
+        """The map as the kernels take it: cells, the station in cells, the way home."""
+        space = self.space
+        home = space.home_tree() if self.home else no_home_tree()
+        return Ground(space.free, space.lawn, space.cell, space.station[0], space.station[1], home)
+
+    @functools.cached_property
+    def motion(self) -> Motion:
+        """Speed in cells per second; steps (stepped) or the duration alone (exact)."""
+        params = self.params
+        v = self.space.length_in_cells(params.v)
+        if params.dt is None:
+            return Motion(v, True, 0.0, 0, params.duration_s, self.max_redraws, MAX_MOVES)
+        return Motion(v, False, params.dt, params.n_steps, params.duration_s, self.max_redraws, MAX_MOVES)
+
+    @functools.cached_property
+    def machine(self) -> Machine:
+        """The cutter in cells and pixels per cell; the battery on the motion's clock (steps when stepped)."""
+        return machine_record(self.space, self.params, self.mower)
+
+    @functools.cached_property
+    def plan(self) -> Plan:
+        """The strategy's code, its route [cells], its parameters and the edge pass [cells]."""
+        return plan_record(self.ground, self.space, self.params, self.mower)
+
+    @functools.cached_property
+    def behaviour(self) -> Behaviour:
+        """The driving options in the kernels' units."""
+        return behaviour_record(self.space, self.mower)
+
+    def to_metres(self, cells: np.ndarray) -> np.ndarray:
+        """Positions [cells of the kernels' grid] in metres."""
+        return self.space.to_metres(cells)
 
 
-def ground_record(ground: GroundMap, mower: Mower, params: Parameters | None = None) -> Ground:
-    """The map as the kernels take it: cells, the station in cells, the way home with a battery."""
-    space = kernel_space(ground, params, mower)
-    home = _home_tree(space) if mower.battery is not None else no_home_tree()
-    return Ground(space.free, space.lawn, space.cell, space.station[0], space.station[1], home)
+def prepare(ground: GroundMap, params: Parameters, mower: Mower, max_redraws: int, *, home: bool | None = None
+            ) -> PreparedRun:
+    """``(ground, checked options)`` -> :class:`PreparedRun`, what the kernels need.
+
+    ``params`` from :func:`check_parameters`, ``mower`` from :func:`lawnsim.mower.mower_settings`,
+    ``max_redraws`` from :func:`check_max_redraws`: nothing is checked again. ``home``: give the
+    kernels the way home (default: with a battery; ``grow`` asks it always, its timer sends the
+    mower home).
+    """
+    return PreparedRun(ground, params, mower, max_redraws, mower.battery is not None if home is None else home)
 
 
-def _home_tree(space: Workspace) -> np.ndarray:
-    """For every cell of the kernels' grid, the next cell on a shortest path to the station's cell."""
-    return distance_tree(space.free, space.station_cell).astype(np.int32)
-
-
-def motion_record(ground: GroundMap, params: Parameters, max_redraws: int, mower: Mower | None = None) -> Motion:
-    """Speed in cells per second; steps (stepped) or the duration alone (exact)."""
-    v = kernel_space(ground, params, mower).length_in_cells(params.v)
-    if params.dt is None:
-        return Motion(v, True, 0.0, 0, params.duration_s, max_redraws, MAX_MOVES)
-    return Motion(v, False, params.dt, params.n_steps, params.duration_s, max_redraws, MAX_MOVES)
-
-
-def machine_record(ground: GroundMap, params: Parameters, mower: Mower) -> Machine:
+def machine_record(space: Workspace, params: Parameters, mower: Mower) -> Machine:
     """The cutter in cells and pixels per cell; the battery on the motion's clock (steps when stepped)."""
-    space = kernel_space(ground, params, mower)
     radius = space.length_in_cells(mower.radius)
     run = charge = 0.0
     battery = mower.battery
@@ -216,12 +290,11 @@ def machine_record(ground: GroundMap, params: Parameters, mower: Mower) -> Machi
     return Machine(int(space.pixels), float(radius), float(run), float(charge))
 
 
-def plan_record(ground: GroundMap, params: Parameters, mower: Mower) -> Plan:
+def plan_record(ground: GroundMap, space: Workspace, params: Parameters, mower: Mower) -> Plan:
     """The strategy's code, its route [cells], its parameters by name and the edge pass [cells].
 
     A route strategy plans on the kernels' grid (:meth:`lawnsim.body.Workspace.ground_map`:
     the map itself for a point mower, the body's configuration space with a body)."""
-    space = kernel_space(ground, params, mower)
     strategy = mower.strategy
     route = np.empty((0, 2), dtype=np.float64)
     if strategy.plan is not None:
@@ -259,7 +332,7 @@ def _onto_half_cells(points: np.ndarray) -> np.ndarray:
     return np.where(np.abs(points - half) < 1e-9, half, points)
 
 
-def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Behaviour:
+def behaviour_record(space: Workspace, mower: Mower) -> Behaviour:
     """The driving options (:mod:`lawnsim.driving`) in the kernels' units: cells, radians, seconds;
     :data:`lawnsim._kernels.records.TODAYS_DRIVING` (the neutral values) for today's mower.
 
@@ -269,7 +342,6 @@ def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Beh
     d = mower.driving
     if d.is_default:
         return TODAYS_DRIVING
-    space = kernel_space(ground, params, mower)
     c = space.map_cell / space.split  # [m] a cell of the kernels' grid (the body's finer grid with a body)
     lo, hi = d.turn_range_deg if d.turn_range_deg is not None else (0.0, 0.0)
     slip = d.slip
@@ -289,11 +361,6 @@ def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Beh
         bool(d.drifts),
         True,
     )
-
-
-def lawn_pixels_of(ground: GroundMap, params: Parameters) -> int:
-    """Lawn pixels of the run's coverage map."""
-    return lawn_pixel_count(ground, params.n)
 
 
 # -- calling a kernel ---------------------------------------------------------------------------

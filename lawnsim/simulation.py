@@ -21,7 +21,6 @@ from __future__ import annotations
 import numpy as np
 
 from ._kernels import records
-from ._kernels.paths import path_buffer_size
 from ._kernels.seed import SeedRecord, seed_walk
 from ._kernels.walk import walk
 from .battery import Battery
@@ -32,22 +31,17 @@ from .options import takes_driving_options
 from .inputs import (
     SHORT_STEPS,
     MemoryLimitError,
+    PreparedRun,
     TrappedError,
-    behaviour_record,
     call_kernel,
     check_max_redraws,
     check_memory,
     check_parameters,
-    ground_record,
-    kernel_space,
-    lawn_pixels_of,
-    machine_record,
-    motion_record,
-    plan_record,
+    prepare,
     trapped_error,
 )
 from .maps import GroundMap
-from .mower import Mower, mower_settings
+from .mower import mower_settings
 from .result import SimulationResult
 from .seeds import resolve_seed
 
@@ -163,18 +157,15 @@ def simulate(
     mower = mower_settings(cutting_model, cutting_width, battery, strategy, params.dt, body_radius, edge_every, driving)
     seed = resolve_seed(seed)
     max_redraws = check_max_redraws(max_redraws)
+    run = prepare(ground, params, mower, max_redraws)
     if params.dt is not None and mower.seed_model:
-        return _simulate_seed_model(ground, params, mower, seed, keep_trace, max_redraws)
-    return _simulate_mower(ground, params, mower, seed, keep_trace, max_redraws)
+        return _simulate_seed_model(run, seed, keep_trace)
+    return _simulate_mower(run, seed, keep_trace)
 
 
-def _pixel_shape(ground: GroundMap, params) -> tuple[int, int]:
-    rows, cols = ground.shape
-    return rows * params.pixels_per_cell, cols * params.pixels_per_cell
-
-
-def _simulate_seed_model(ground, params, mower: Mower, seed, keep_trace, max_redraws) -> SimulationResult:
-    shape = _pixel_shape(ground, params)
+def _simulate_seed_model(run: PreparedRun, seed, keep_trace) -> SimulationResult:
+    ground, params, mower, max_redraws = run.ground, run.params, run.mower, run.max_redraws
+    shape = run.pixel_shape
     pixels = shape[0] * shape[1]
     trace_rows = params.n_steps + 1 if keep_trace else 0
     check_memory({"the trace": 16 * trace_rows, "the coverage maps": 9 * pixels},
@@ -189,8 +180,7 @@ def _simulate_seed_model(ground, params, mower: Mower, seed, keep_trace, max_red
     final = np.empty(2, dtype=np.float64)
     tally = records.SeedTally(np.zeros(shape, dtype=np.bool_), none, none, none, none, final, stop)
     status = call_kernel(
-        seed_walk, ground_record(ground, mower), motion_record(ground, params, max_redraws),
-        machine_record(ground, params, mower), tally, np.uint32(seed), record, stop=stop,
+        seed_walk, run.grounds, run.motion, run.machine, tally, np.uint32(seed), record, stop=stop,
         short=params.n_steps <= SHORT_STEPS,
     )
     c = ground.cell_size
@@ -205,23 +195,18 @@ def _simulate_seed_model(ground, params, mower: Mower, seed, keep_trace, max_red
     )
 
 
-def _simulate_mower(ground, params, mower: Mower, seed, keep_trace, max_redraws) -> SimulationResult:
-    shape = _pixel_shape(ground, params)
+def _simulate_mower(run: PreparedRun, seed, keep_trace) -> SimulationResult:
+    ground, params, mower, max_redraws, space = run.ground, run.params, run.mower, run.max_redraws, run.space
+    shape = run.pixel_shape
     pixels = shape[0] * shape[1]
-    lawn = lawn_pixels_of(ground, params)
-    space = kernel_space(ground, params, mower)
-    rows, cols = space.shape
-    path_rows = path_buffer_size(rows, cols) if mower.battery is not None else 0
+    lawn = run.lawn_pixels
+    path_rows = run.path_rows
     exact = params.dt is None
     trace_rows = 1024 if exact else params.n_steps + 1
     needs = {"the trace": 16 * trace_rows if keep_trace else 0, "the coverage maps": 9 * pixels + 8 * lawn,
-             "the way home": 16 * path_rows + (8 * rows * cols if mower.battery is not None else 0)}
+             "the way home": run.path_bytes + run.way_home_bytes}
     check_memory(needs, "use keep_trace=False, a larger dt, a shorter duration or a smaller n")
-    grounds = ground_record(ground, mower, params)
-    motion = motion_record(ground, params, max_redraws, mower)
-    machine = machine_record(ground, params, mower)
-    plan = plan_record(ground, params, mower)
-    behaviour = behaviour_record(ground, params, mower)
+    grounds, motion, machine, plan, behaviour = run.grounds, run.motion, run.machine, run.plan, run.behaviour
     event_rows = EVENT_ROWS
     while True:
         stop = np.zeros(1, dtype=np.uint8)

@@ -431,10 +431,10 @@ def test_boustrophedon_on_the_body_grid_keeps_the_lane_spacing(small_house):
     space = workspace(small_house, 10, 0.25)
     planner_map = space.ground_map(small_house)
     route = boustrophedon_route(planner_map, 0.22 * (1 - 1e-6))
-    from lawnsim.inputs import check_parameters, plan_record
+    from lawnsim.inputs import check_parameters, prepare
 
-    cells = plan_record(small_house, check_parameters(small_house, 60, None, 10, 0.3),
-                        mower_settings("disc", strategy="boustrophedon", body_radius=0.25, dt=None)).route
+    cells = prepare(small_house, check_parameters(small_house, 60, None, 10, 0.3),
+                    mower_settings("disc", strategy="boustrophedon", body_radius=0.25, dt=None), 10_000).plan.route
     np.testing.assert_allclose(cells, space.to_cells(route), rtol=0, atol=1e-9)
     for a, b in zip(cells[:-1], cells[1:]):
         assert lawnsim._kernels.grid.segment_is_free(space.free, a[0], a[1], b[0], b[1])

@@ -16,7 +16,7 @@ from lawnsim._kernels import records
 from lawnsim._kernels.grid import segment_is_free
 from lawnsim.cli import main
 from lawnsim.driving import CHORD_TOLERANCE_M, Driving, Slip, chord_length_m, driving_settings
-from lawnsim.inputs import behaviour_record, check_parameters
+from lawnsim.inputs import check_parameters, prepare
 from lawnsim.mower import Mower, mower_settings
 from tests_support import ground_maps
 
@@ -47,7 +47,7 @@ def test_the_default_driving_is_todays_mower(small_house):
     assert driving.columns() == {} and driving.label() == ""
     mower = mower_settings()
     assert mower.seed_model and mower.driving.is_default
-    record = behaviour_record(small_house, check_parameters(small_house, 60, 0.1, 5, 0.3), mower)
+    record = prepare(small_house, check_parameters(small_house, 60, 0.1, 5, 0.3), mower, 10_000).behaviour
     assert record is records.TODAYS_DRIVING  # the neutral values: today's moves, from the one compiled walk
     # turn_speed 0 means instant turns: the same Driving as leaving it out
     assert driving_settings(turn_speed=0, turn_rate=0, curvature=0.0, heading_noise=0) == Driving()

@@ -37,13 +37,13 @@ def dispatchers() -> dict:
 
 def test_todays_driving_is_the_record_of_the_default_options(small_house):
     from lawnsim.driving import driving_settings
-    from lawnsim.inputs import behaviour_record, check_parameters
+    from lawnsim.inputs import check_parameters, prepare
     from lawnsim.mower import mower_settings
 
     params = check_parameters(small_house, 60, 0.1, 5, 0.3)
-    assert behaviour_record(small_house, params, mower_settings()) is records.TODAYS_DRIVING
-    driven = behaviour_record(small_house, params, mower_settings(
-        driving=driving_settings(bounce="reflect", curvature=0.01)))
+    assert prepare(small_house, params, mower_settings(), 10_000).behaviour is records.TODAYS_DRIVING
+    driven = prepare(small_house, params, mower_settings(
+        driving=driving_settings(bounce="reflect", curvature=0.01)), 10_000).behaviour
     import numba
 
     assert numba.typeof(driven) == numba.typeof(records.TODAYS_DRIVING)

@@ -21,9 +21,7 @@ def test_seed_model_is_unchanged_by_the_general_kernel(small_house):
     """The one walk with a point cutter, no battery and stepped motion is the seed model, bit for bit."""
     from lawnsim._kernels import records
     from lawnsim._kernels.walk import walk
-    from lawnsim.inputs import (
-        behaviour_record, check_parameters, ground_record, machine_record, motion_record, plan_record,
-    )
+    from lawnsim.inputs import check_parameters, prepare
     from lawnsim.mower import mower_settings
 
     seed_run = simulate(small_house, 1800, seed=3)
@@ -34,9 +32,9 @@ def test_seed_model_is_unchanged_by_the_general_kernel(small_house):
         np.zeros(shape, bool), np.full(shape, np.inf), np.empty(small_house.lawn_area * 25), np.zeros(3, np.int64),
         np.empty((4, 2)), np.empty((18001, 2)), np.empty(0), np.empty((0, 2)), np.empty(2), np.zeros(1, np.uint8),
     )
-    status = walk(ground_record(small_house, mower), motion_record(small_house, params, 10_000),
-                  machine_record(small_house, params, mower), plan_record(small_house, params, mower),
-                  behaviour_record(small_house, params, mower), tally, np.uint32(3), records.NO_SCHEDULE)
+    run = prepare(small_house, params, mower, 10_000)
+    status = walk(run.grounds, run.motion, run.machine, run.plan, run.behaviour, tally, np.uint32(3),
+                  records.NO_SCHEDULE)
     assert status == records.OK
     np.testing.assert_array_equal(tally.trace, seed_run.trace)
     np.testing.assert_array_equal(tally.first_cut, seed_run.first_cut_s)
