@@ -1,7 +1,9 @@
-"""The mower's options, each declared once: name, unit, range, default, help, CLI flag, table column.
+"""The model's options, each declared once: name, unit, range, default, help, CLI flag, table column.
 
-Every option of the realistic mower that a run takes by value — the cutter, the body, the edge
-pass and the driving options of ``docs/model.md`` — is one :class:`Option` in :data:`OPTIONS`.
+Every option that a run takes by value — its motion (``duration_s``, ``dt``, ``n`` with its
+map-dependent default, ``v``, ``max_redraws``), the cutter, the body, the edge pass, the driving
+options of ``docs/model.md``, the strategy, the battery, the seeds, and :func:`lawnsim.grow`'s
+grass, timer and samples — is one :class:`Option` in :data:`OPTIONS`.
 From that one declaration come:
 
 - the check of a value, in one message style that names the option as the caller spelled it
@@ -14,8 +16,8 @@ From that one declaration come:
   defaults (:data:`OPTION_COLUMNS`);
 - the table of options in ``docs/options.md`` (:func:`markdown_table`; a test keeps it current).
 
-How each option becomes a kernel field (cells, radians, seconds) is
-:mod:`lawnsim.inputs`' ``machine_record``/``plan_record``/``behaviour_record``. Ranges keep
+How each option becomes a kernel field (cells, radians, seconds; :attr:`Option.kernel` names it)
+is :func:`lawnsim.inputs.prepare`, which builds the kernels' records once a call. Ranges keep
 every derived number in range: a cutting width or a body of at most 100 m, an edge pass at
 most every 10^6 sessions. Rules that join two options (a jitter only with ``bounce =
 "reflect"``, no cutting width for the point cutter) are checked where the options meet:
