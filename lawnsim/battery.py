@@ -31,9 +31,10 @@ import numpy as np
 
 from .maps import GroundMap
 from .body import workspace
+from .options import OptionError, OptionTypeError, register_parser, shown
 from .seeds import short_repr
 
-__all__ = ["Battery", "home_tree", "no_home_tree"]
+__all__ = ["Battery", "battery_option", "home_tree", "no_home_tree"]
 
 DEFAULT_RUN_MIN = 70.0  # [min] of cutting per charge
 DEFAULT_CHARGE_MIN = 60.0  # [min] to recharge
@@ -120,3 +121,25 @@ def home_tree(ground: GroundMap) -> np.ndarray:
 def no_home_tree() -> np.ndarray:
     """The placeholder the kernels take for ``tree`` when the mower has no battery."""
     return np.full((1, 1, 2), -1, dtype=np.int32)
+
+
+def battery_option(value) -> Battery | None:
+    """The ``battery`` option's value checked (:data:`lawnsim.options.OPTIONS`): a :class:`Battery`, ``True``
+    (the default one), ``(run_min, charge_min)``, ``"70,60"``, or ``None``/``False`` for none."""
+    if value is None or value is False:
+        return None
+    if value is True:
+        return Battery()
+    if isinstance(value, Battery):
+        return value
+    try:
+        if isinstance(value, str):
+            return Battery.parse(value)
+        if isinstance(value, (tuple, list)) and len(value) == 2:
+            return Battery(*value)
+    except ValueError as err:  # "battery run_min must be > 0 min": the option's own name, once
+        raise OptionError(str(err).removeprefix("battery ")) from None
+    raise OptionTypeError(f"must be a lawnsim.Battery, (run_min, charge_min), True/False or None, got {shown(value)}")
+
+
+register_parser("battery", battery_option)

@@ -12,7 +12,8 @@ from __future__ import annotations
 __all__ = [
     "MOWER_SPEED", "DEFAULT_DT", "DEFAULT_N", "DEFAULT_CUTTING_WIDTH", "CUTTING_MODELS",
     "MAX_REDRAWS", "MAX_REDRAWS_LIMIT", "MAX_PIXELS", "MAX_STEPS", "MAX_MOVES", "MAX_TRAVEL_CELLS",
-    "SEED_LIMIT", "MAX_RUNS", "DEFAULT_GROWTH_MM_PER_DAY", "DEFAULT_CUTTING_HEIGHT_MM", "DEFAULT_MAX_HEIGHT_MM",
+    "SEED_LIMIT", "MAX_RUNS", "default_pixels_per_metre", "DEFAULT_GROWTH_MM_PER_DAY", "DEFAULT_CUTTING_HEIGHT_MM",
+    "DEFAULT_MAX_HEIGHT_MM",
 ]
 
 MOWER_SPEED = 0.3  # [m/s], the assignment's robot
@@ -33,3 +34,17 @@ MAX_RUNS = 1_000_000  # runs per call of run_many / compare_strategies: checked 
 DEFAULT_GROWTH_MM_PER_DAY = 5.3  # UNL TurfiNfo's goal rate, 1.5 in/week (docs/sources.md 3.1)
 DEFAULT_CUTTING_HEIGHT_MM = 30.0  # robotic-mower practice 30-40 mm (docs/sources.md 3.3)
 DEFAULT_MAX_HEIGHT_MM = 150.0  # an assumption: no published maximum uncut height (docs/sources.md 3.4)
+
+
+def default_pixels_per_metre(ground) -> int:
+    """The default ``n``: :data:`lawnsim.defaults.DEFAULT_N` (5) if it puts a whole number of pixels in a
+    cell of ``ground`` (a :class:`lawnsim.GroundMap`), else the smallest number above it that does (10 for
+    0.1 m cells, 8 for 0.25 m)."""
+    for n in range(DEFAULT_N, 100 * DEFAULT_N + 1):
+        k = n * ground.cell_size
+        if abs(k - round(k)) <= 1e-9 * max(1.0, k) and round(k) >= 1:
+            return n
+    raise ValueError(
+        f"no n between {DEFAULT_N} and {100 * DEFAULT_N} pixels per metre puts a whole number of pixels in a "
+        f"cell of {ground.cell_size:g} m: give n"
+    )

@@ -53,7 +53,8 @@ from .defaults import (DEFAULT_CUTTING_HEIGHT_MM, DEFAULT_CUTTING_WIDTH, DEFAULT
 from .driving import driving_settings
 from .inputs import PreparedRun, call_kernel, check_max_redraws, check_memory, check_parameters, prepare, trapped_error
 from .maps import GroundMap
-from .options import GRASS_OPTIONS, OPTIONS, RUN_OPTIONS, Range, check_options, takes_driving_options
+from .options import (GRASS_OPTIONS, OPTIONS, RUN_OPTIONS, Range, check_options, register_parser,
+                      takes_driving_options)
 from .progress import progress_bar
 from .mower import mower_settings
 from .seeds import resolve_seed, run_seeds
@@ -261,7 +262,8 @@ class Schedule:
     days: tuple = field(default=tuple(range(7)))
 
     def __post_init__(self):
-        for name, value in check_options({name: getattr(self, name) for name in ("hours_per_day", "start_hour")}).items():
+        window = check_options({"hours_per_day": self.hours_per_day, "start_hour": self.start_hour})
+        for name, value in window.items():
             object.__setattr__(self, name, value)
         object.__setattr__(self, "days", OPTIONS["days"].check(self.days, "days:"))  # days: 'x' is not a weekday
 
@@ -320,6 +322,18 @@ def parse_days(days) -> tuple:
     except TypeError:
         raise TypeError(f"days must be a string such as 'mon-fri' or a sequence of weekdays, got {days!r}") from None
     return tuple(sorted({_weekday(d) for d in items}))
+
+
+def _days_option(value) -> tuple:
+    """The ``days`` option's value checked (:data:`lawnsim.options.OPTIONS`): :func:`parse_days`, its
+    message under the option's name once (``days: 'x' is not a weekday``)."""
+    try:
+        return parse_days(value)
+    except (TypeError, ValueError) as err:
+        raise type(err)(str(err).removeprefix("days: ").removeprefix("days ")) from None
+
+
+register_parser("days", _days_option)
 
 
 def _weekday(item) -> int:

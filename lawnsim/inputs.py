@@ -24,7 +24,8 @@ from ._kernels.records import BOUNCE_CODES, TODAYS_DRIVING, Behaviour, Ground, M
 from .battery import no_home_tree
 from .body import Workspace, workspace
 from .coverage import lawn_pixel_count, pixels_per_cell
-from .defaults import DEFAULT_N, MAX_MOVES, MAX_PIXELS, MAX_STEPS, MAX_TRAVEL_CELLS
+from .defaults import MAX_MOVES, MAX_PIXELS, MAX_STEPS, MAX_TRAVEL_CELLS
+from .defaults import default_pixels_per_metre  # noqa: F401  (where it was)
 from .driving import chord_length_m
 from .edges import edge_route
 from .first_use import announce_compiling
@@ -119,19 +120,6 @@ def check_parameters(ground: GroundMap, duration_s, dt, n, v) -> Parameters:
             f"of {ground.cell_size:g} m): use a shorter duration or a lower speed"
         )
     return Parameters(duration_s, dt, n, v, steps, k)
-
-
-def default_pixels_per_metre(ground: GroundMap) -> int:
-    """The default ``n``: :data:`lawnsim.defaults.DEFAULT_N` (5) if it puts a whole number of pixels in a
-    cell, else the smallest number above it that does (10 for 0.1 m cells, 8 for 0.25 m)."""
-    for n in range(DEFAULT_N, 100 * DEFAULT_N + 1):
-        k = n * ground.cell_size
-        if abs(k - round(k)) <= 1e-9 * max(1.0, k) and round(k) >= 1:
-            return n
-    raise ValueError(
-        f"no n between {DEFAULT_N} and {100 * DEFAULT_N} pixels per metre puts a whole number of pixels in a "
-        f"cell of {ground.cell_size:g} m: give n"
-    )
 
 
 def check_max_redraws(max_redraws) -> int:

@@ -30,6 +30,7 @@ the kernels' record): ``docs/options.md`` shows a toy one.
 from __future__ import annotations
 
 import functools
+import importlib
 import inspect
 import math
 import numbers
@@ -37,13 +38,13 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from .defaults import (DEFAULT_CUTTING_HEIGHT_MM, DEFAULT_DT, DEFAULT_GROWTH_MM_PER_DAY, DEFAULT_MAX_HEIGHT_MM,
-                       MAX_REDRAWS, MAX_REDRAWS_LIMIT, MAX_RUNS, MOWER_SPEED, SEED_LIMIT)
+                       MAX_REDRAWS, MAX_REDRAWS_LIMIT, MAX_RUNS, MOWER_SPEED, SEED_LIMIT, default_pixels_per_metre)
 from .units import WITH_UNIT
 
 __all__ = [
     "DRIVING_OPTIONS", "GRASS_OPTIONS", "MOWER_OPTIONS", "OPTIONS", "OPTION_COLUMNS", "Option", "OptionError",
     "OptionTypeError", "RUN_OPTIONS", "SCHEDULE_OPTIONS", "Slip", "add_cli_options", "check_options", "markdown_table",
-    "option_columns", "takes_driving_options",
+    "option_columns", "register_parser", "takes_driving_options",
 ]
 
 MAX_WIDTH_M = 100.0  # [m] a cutting width or body radius beyond any mower; keeps pixel radii in int range
@@ -323,57 +324,28 @@ def _turn_speed(value):
     return None if speed == 0.0 else speed
 
 
-def _pixels_per_metre(ground) -> int:
-    """the map's: 5, or the fewest above it that put a whole number of pixels in a cell"""
-    from .inputs import default_pixels_per_metre  # NumPy's side of the package: only when a map is given
-
-    return default_pixels_per_metre(ground)
+_PARSERS: dict[str, Callable] = {}
 
 
-def _strategy(value):
-    """a name of lawnsim.STRATEGIES (lawnsim strategies lists them)"""
-    from .strategies import Strategy, get_strategy  # the registry: NumPy's side of the package
-
-    if isinstance(value, Strategy):
-        return value
-    if not isinstance(value, str):
-        raise OptionTypeError(f"must be a strategy's name, got {shown(value)}")
-    try:
-        get_strategy(value)
-    except ValueError as err:  # "unknown strategy 'x'; choose one of ...": said under the option's name
-        raise OptionError(f"must be one of {str(err).partition('choose one of ')[2]}; got {shown(value)}") from None
-    return value
+def register_parser(name: str, parse: Callable) -> None:
+    """Register the function that checks the values of option ``name`` (``parse(value)`` returns the
+    checked value or raises ``ValueError``/``TypeError`` with a predicate), from the module that owns the
+    value's type: the battery (:mod:`lawnsim.battery`), the strategy (:mod:`lawnsim.strategies`), the
+    days (:mod:`lawnsim.growth`). This module then imports none of them (no cycle, and no NumPy)."""
+    _PARSERS[name] = parse
 
 
-def _battery(value):
-    """RUN_MIN,CHARGE_MIN [min], e.g. 70,60; true for the default one (70,60); none"""
-    from .battery import Battery  # NumPy's side of the package
+def _registered(name: str, owner: str, doc: str) -> Callable:
+    """The values of option ``name``: checked by the parser that the module ``owner`` registers (loaded on first
+    use, by name, as ``lawnsim``'s own lazy attributes are: PEP 562); ``doc``: the values, for the docs."""
 
-    if value is None or value is False:
-        return None
-    if value is True:
-        return Battery()
-    if isinstance(value, Battery):
-        return value
-    try:
-        if isinstance(value, str):
-            return Battery.parse(value)
-        if isinstance(value, (tuple, list)) and len(value) == 2:
-            return Battery(*value)
-    except ValueError as err:  # "battery run_min must be > 0 min": the option's own name, once
-        raise OptionError(str(err).removeprefix("battery ")) from None
-    raise OptionTypeError(f"must be a lawnsim.Battery, (run_min, charge_min), True/False or None, got {shown(value)}")
+    def check(value):
+        if name not in _PARSERS:
+            importlib.import_module(f".{owner}", __package__)  # it registers its parser when it loads
+        return _PARSERS[name](value)
 
-
-def _days(value):
-    """weekdays: mon-fri, mon,wed,fri, all, or numbers 0-6 (0 = Monday)"""
-    from .growth import parse_days  # NumPy's side of the package
-
-    try:
-        return parse_days(value)
-    except (TypeError, ValueError) as err:  # "days: 'x' is not a weekday": the option's own name, once
-        raise type(err)(str(err).removeprefix("days: ").removeprefix("days ")) from None
-
+    check.__doc__ = doc
+    return check
 
 _OPTIONS = (
     Option("cutting_model", "cutter", "", "point: the pixel of each trace point (the seed model); disc: every "
@@ -413,13 +385,18 @@ _OPTIONS = (
            none_means="exact motion", kernel="Motion.dt [s], Motion.exact"),
     Option("n", "motion", "1/m", "pixels per metre of the coverage map; n x cell size must be a whole number (default: "
            "5, or the fewest above 5 that put a whole number of pixels in a cell of the map: 10 for 0.1 m)", None,
-           Range(1, whole=True), "N", "n", none=True, default_for=_pixels_per_metre, kernel="Machine.n (pixels a cell)"),
+           Range(1, whole=True), "N", "n", none=True, default_for=default_pixels_per_metre,
+           kernel="Machine.n (pixels a cell)"),
     Option("v", "motion", "m/s", "speed [m/s]", MOWER_SPEED, Range(0.0, low_open=True), "M_PER_S", "v",
            kernel="Motion.v [cells/s]"),
     Option("strategy", "strategy", "", "movement strategy: random (the seed model), spiral, boustrophedon, greedy "
-           "(lawnsim strategies lists them)", "random", _strategy, "NAME", "strategy", kernel="Plan.rule, Plan.route"),
+           "(lawnsim strategies lists them)", "random",
+           _registered("strategy", "strategies", "a name of lawnsim.STRATEGIES (lawnsim strategies lists them)"),
+           "NAME", "strategy", kernel="Plan.rule, Plan.route"),
     Option("battery", "battery", "min", "battery and charging station at the start: RUN_MIN,CHARGE_MIN [min] of "
-           "cutting and of charging, e.g. 70,60 (default none)", None, _battery, "RUN_MIN,CHARGE_MIN", none=True,
+           "cutting and of charging, e.g. 70,60 (default none)", None,
+           _registered("battery", "battery", "RUN_MIN,CHARGE_MIN [min], e.g. 70,60; true for the default one; none"),
+           "RUN_MIN,CHARGE_MIN", none=True,
            kernel="Machine.run, Machine.charge [s or steps]; Ground.home"),
     Option("max_redraws", "motion", "", "blocked headings in a row after which the robot counts as trapped",
            MAX_REDRAWS, Range(1, MAX_REDRAWS_LIMIT, whole=True), "COUNT", kernel="Motion.max_redraws"),
@@ -447,13 +424,15 @@ _OPTIONS = (
     Option("start_hour", "schedule", "h", "when the window opens [h after midnight]; it may run past midnight", 9.0,
            Range(0.0, 24.0, high_open=True), "H", "start_hour", kernel="Schedule.start [s]"),
     Option("days", "schedule", "", "the days with a window (day 0 of a run, from t = 0 = midnight, is a Monday)",
-           tuple(range(7)), _days, "DAYS", "days", kernel="Schedule.days (a bit mask)"),
+           tuple(range(7)),
+           _registered("days", "growth", "weekdays: mon-fri, mon,wed,fri, all, or numbers 0-6 (0 = Monday)"), "DAYS",
+           "days", kernel="Schedule.days (a bit mask)"),
     Option("sample_every_s", "samples", "s", "interval [s] of the lawn's height samples", 3600.0,
            Range(0.0, low_open=True), "SECONDS"),
     Option("window_start_s", "samples", "s", "start [s] of the window of the per-pixel height maps (a burn-in "
            "before it)", 0.0, Range(0.0), "SECONDS"),
-    Option("burn_in_days", "samples", "d", "days left out at the start of a run before its steady state (hours_for_share)",
-           7.0, Range(0.0), "DAYS"),
+    Option("burn_in_days", "samples", "d", "days left out at the start of a run before its steady state "
+           "(hours_for_share)", 7.0, Range(0.0), "DAYS"),
     Option("weeks", "samples", "weeks", "simulated weeks of each run of hours_for_share", 4.0,
            Range(0.0, low_open=True), "WEEKS"),
 )

@@ -48,6 +48,7 @@ import numpy as np
 
 from ._kernels.records import GREEDY, RANDOM, ROUTE, SPIRAL
 from .maps import GroundMap
+from .options import OptionError, OptionTypeError, register_parser, shown
 from .planning import boustrophedon_route
 
 __all__ = ["RULES", "Rule", "Strategy", "STRATEGIES", "register", "get_strategy"]
@@ -182,3 +183,18 @@ register(Strategy("spiral", "outward spirals one cutting width apart, random bou
 register(Strategy("boustrophedon", "back-and-forth lanes one cutting width apart over every lawn region",
                   rule="route", plan=boustrophedon_route))
 register(Strategy("greedy", "random bounce that heads for the most uncut lawn it remembers", rule="greedy"))
+
+
+def _strategy_option(value):
+    """The ``strategy`` option's value checked (:data:`lawnsim.options.OPTIONS`): a registered name or a
+    :class:`Strategy`."""
+    if isinstance(value, Strategy):
+        return value
+    if not isinstance(value, str):
+        raise OptionTypeError(f"must be a strategy's name, got {shown(value)}")
+    if value not in STRATEGIES:
+        raise OptionError(f"must be one of {', '.join(STRATEGIES)}; got {shown(value)}")
+    return value
+
+
+register_parser("strategy", _strategy_option)
