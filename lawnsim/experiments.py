@@ -244,7 +244,7 @@ def _check_batch_memory(prepared: PreparedRun, runs: int, per_run_results: int) 
         per_run += prepared.space.free.size
     check_memory({"the coverage maps of the runs in flight": _threads() * per_run,
                   "the way home": prepared.way_home_bytes, "the per-run results": runs * 8 * (per_run_results + 4)},
-                 "use fewer runs per call, a smaller n or fewer threads (numba.set_num_threads)")
+                 "use a smaller n or fewer threads (numba.set_num_threads), or fewer runs per call")
 
 
 def _checkpoint_times(checkpoints_s, duration_s: float) -> list[float]:

@@ -189,7 +189,7 @@ def test_spiral_has_no_exact_form(simple):
 
 
 def test_unknown_strategy(simple):
-    with pytest.raises(ValueError, match="unknown strategy 'zigzag'; choose one of random, spiral"):
+    with pytest.raises(ValueError, match="^strategy must be one of random, spiral, boustrophedon, greedy; got 'zigzag'$"):
         simulate(simple, 60, strategy="zigzag")
 
 
