@@ -44,22 +44,19 @@ import pandas as pd
 
 from ._kernels import records
 from ._kernels.growth import DAY
-from ._kernels.paths import path_buffer_size
 from ._kernels.records import Growth
 from ._kernels.weeks import GrowthOut, batch_grow, growth_runs
 from .battery import Battery
 from .coverage import lawn_pixels
-from .defaults import DEFAULT_CUTTING_WIDTH, DEFAULT_N, MAX_REDRAWS, MOWER_SPEED
+from .defaults import (DEFAULT_CUTTING_HEIGHT_MM, DEFAULT_CUTTING_WIDTH, DEFAULT_GROWTH_MM_PER_DAY,
+                       DEFAULT_MAX_HEIGHT_MM, MAX_REDRAWS, MOWER_SPEED)
 from .driving import driving_settings
-from .inputs import (
-    behaviour_record, call_kernel, check_max_redraws, check_memory, check_parameters, ground_record, kernel_space,
-    machine_record, motion_record, plan_record, trapped_error,
-)
+from .inputs import PreparedRun, call_kernel, check_max_redraws, check_memory, check_parameters, prepare, trapped_error
 from .maps import GroundMap
-from .options import DRIVING_OPTIONS, OPTIONS, shown, takes_driving_options
+from .options import (GRASS_OPTIONS, OPTIONS, RUN_OPTIONS, Range, check_options, register_parser,
+                      shown, takes_driving_options)
 from .progress import progress_bar
 from .mower import mower_settings
-from .planning import distance_tree
 from .seeds import resolve_seed, run_seeds
 from .user_files import UnreadableFile, read_user_text
 
@@ -71,9 +68,6 @@ __all__ = [
 
 DAY_S = DAY  # [s]
 WEEK_S = 7 * DAY_S
-DEFAULT_GROWTH_MM_PER_DAY = 5.3  # UNL TurfiNfo's goal rate, 1.5 in/week (docs/sources.md 3.1)
-DEFAULT_CUTTING_HEIGHT_MM = 30.0  # robotic-mower practice 30-40 mm (docs/sources.md 3.3)
-DEFAULT_MAX_HEIGHT_MM = 150.0  # an assumption: no published maximum uncut height (docs/sources.md 3.4)
 ONE_THIRD = 1.5  # the one-third rule: cut again before the grass is 1.5 x the cutting height
 COOL_SEASON_OPTIMUM_C = 20.0  # PACE Turf, cool-season (C3) grasses (docs/sources.md 3.5)
 COOL_SEASON_SPREAD_C = 5.5
@@ -214,17 +208,18 @@ class Grass:
 
     def __post_init__(self):
         set_ = object.__setattr__
-        set_(self, "growth_mm_per_day", _number("growth_mm_per_day", self.growth_mm_per_day, low=0.0))
-        set_(self, "cutting_height_mm", _number("cutting_height_mm", self.cutting_height_mm, low=0.0, strict=True))
+        for name, value in check_options({name: getattr(self, name) for name in GRASS_OPTIONS}).items():
+            set_(self, name, value)
         cut = self.cutting_height_mm
-        set_(self, "max_height_mm", _number("max_height_mm", self.max_height_mm, low=cut, strict=True))
-        if self.start_height_mm is not None:
-            start = _number("start_height_mm", self.start_height_mm, low=cut)
-            if start > self.max_height_mm:
-                raise ValueError(f"start_height_mm must be <= max_height_mm = {self.max_height_mm:g}, got {shown(start)}")
-            set_(self, "start_height_mm", start)
-        set_(self, "optimum_c", _number("optimum_c", self.optimum_c))
-        set_(self, "spread_c", _number("spread_c", self.spread_c, low=0.0, strict=True))
+        if self.max_height_mm <= cut:
+            raise ValueError(f"max_height_mm must be > {cut:g}, got {shown(self.max_height_mm)}")
+        start = self.start_height_mm
+        if start is not None and start < cut:
+            raise ValueError(f"start_height_mm must be >= {cut:g}, got {shown(start)}")
+        if start is not None and start > self.max_height_mm:
+            raise ValueError(f"start_height_mm must be <= max_height_mm = {self.max_height_mm:g}, got {shown(start)}")
+        set_(self, "optimum_c", _number("optimum_c", self.optimum_c, Range()))
+        set_(self, "spread_c", _number("spread_c", self.spread_c, Range(0.0, low_open=True)))
         if self.temperatures_c is not None:
             try:
                 temps = np.asarray(self.temperatures_c, dtype=float)
@@ -303,15 +298,10 @@ class Schedule:
     days: tuple = field(default=tuple(range(7)))
 
     def __post_init__(self):
-        hours = _number("hours_per_day", self.hours_per_day, low=0.0, strict=True)
-        if hours > 24:
-            raise ValueError(f"hours_per_day must be <= 24, got {shown(hours)}")
-        start = _number("start_hour", self.start_hour, low=0.0)
-        if start >= 24:
-            raise ValueError(f"start_hour must be < 24, got {shown(start)}")
-        object.__setattr__(self, "hours_per_day", hours)
-        object.__setattr__(self, "start_hour", start)
-        object.__setattr__(self, "days", parse_days(self.days))
+        window = check_options({"hours_per_day": self.hours_per_day, "start_hour": self.start_hour})
+        for name, value in window.items():
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "days", OPTIONS["days"].check(self.days, "days:"))  # days: 'x' is not a weekday
 
     @property
     def days_mask(self) -> int:
@@ -370,6 +360,18 @@ def parse_days(days) -> tuple:
     return tuple(sorted({_weekday(d) for d in items}))
 
 
+def _days_option(value) -> tuple:
+    """The ``days`` option's value checked (:data:`lawnsim.options.OPTIONS`): :func:`parse_days`, its
+    message under the option's name once (``days: 'x' is not a weekday``)."""
+    try:
+        return parse_days(value)
+    except (TypeError, ValueError) as err:
+        raise type(err)(str(err).removeprefix("days: ").removeprefix("days ")) from None
+
+
+register_parser("days", _days_option)
+
+
 def _weekday(item) -> int:
     if isinstance(item, str):
         key = item.strip().lower()
@@ -401,15 +403,13 @@ def days_label(days) -> str:
     return ",".join(runs)
 
 
-def _number(name, value, low=None, strict=False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
-    if low is not None and (value < low or (strict and value == low)):
-        raise ValueError(f"{name} must be {'>' if strict else '>='} {low:g}, got {shown(value)}")
-    return value
+def _number(name: str, value, bounds: Range) -> float:
+    """``value`` checked against ``bounds`` in the options' words (``name must be >= 0, got -1``), for the
+    arguments that are not options of the model (quantiles, thresholds, the share sought)."""
+    try:
+        return bounds.check(value)
+    except (TypeError, ValueError) as err:
+        raise type(err)(f"{name} {err}") from None
 
 
 # -- runs ---------------------------------------------------------------------------------------
@@ -495,7 +495,7 @@ def grow(
     runs: int = 1,
     seed: int | None = None,
     seeds=None,
-    n: int = DEFAULT_N,
+    n: int | None = None,
     v: float = MOWER_SPEED,
     strategy: str = "random",
     cutting_width: float = DEFAULT_CUTTING_WIDTH,
@@ -540,7 +540,8 @@ def grow(
         The runs' own seeds instead (``runs`` and ``seed`` are then not used): ``seeds=[s]``
         repeats the run whose ``seed`` column is ``s``.
     n, v, strategy, cutting_width, battery, max_redraws
-        As in :func:`lawnsim.simulate` (the strategy must have an exact form).
+        As in :func:`lawnsim.simulate` (the strategy must have an exact form); ``n=None`` is the
+        map's default, as there (5 pixels a metre, 10 for a map of 0.1 m cells).
     dt, cutting_model
         Only ``None`` (exact motion) and ``"disc"``: growth runs no other mower. They are
         taken so that the options of a preset (:meth:`lawnsim.mowers.MowerPreset.options`)
@@ -583,22 +584,24 @@ def grow(
     TrappedError
         If a run's mower is trapped.
     """
-    return _grow(ground, duration_s, schedule=schedule, grass=grass, runs=runs, seed=seed, seeds=seeds, n=n, v=v,
-                 strategy=strategy, cutting_width=cutting_width, battery=battery, sample_every_s=sample_every_s,
-                 thresholds_mm=thresholds_mm, quantiles=quantiles, window_start_s=window_start_s,
-                 frame_times_s=frame_times_s, progress=progress, max_redraws=max_redraws, hours=None, dt=dt,
-                 cutting_model=cutting_model, body_radius=body_radius, edge_every=edge_every, **driving)
+    prepared = _prepare_growth(
+        ground, duration_s, schedule=schedule, grass=grass, runs=runs, seed=seed, seeds=seeds, n=n, v=v,
+        strategy=strategy, cutting_width=cutting_width, battery=battery, sample_every_s=sample_every_s,
+        thresholds_mm=thresholds_mm, quantiles=quantiles, window_start_s=window_start_s, frame_times_s=frame_times_s,
+        max_redraws=max_redraws, dt=dt, cutting_model=cutting_model, body_radius=body_radius, edge_every=edge_every,
+        **driving)
+    return _run_growth(prepared, None, progress)
 
 
 BASE_COLUMNS = ("strategy", "cutting_model", "cutting_width", "battery_run_min", "battery_charge_min")
 """The columns of :meth:`lawnsim.mower.Mower.columns` that every mower has (the rest: options not at their defaults)."""
 
 MOWER_OPTIONS = {
-    "n": DEFAULT_N, "v": MOWER_SPEED, "strategy": "random", "cutting_width": DEFAULT_CUTTING_WIDTH, "battery": True,
-    "max_redraws": MAX_REDRAWS, "dt": None, "cutting_model": "disc",
-    **{name: OPTIONS[name].default for name in ("body_radius", "edge_every", *DRIVING_OPTIONS)},
+    **{name: OPTIONS[name].default for name in RUN_OPTIONS},
+    "dt": None, "cutting_model": "disc", "cutting_width": DEFAULT_CUTTING_WIDTH, "battery": True,  # growth's mower
 }
-"""The mower's keyword arguments of :func:`grow` (and :func:`hours_for_share`) and their defaults."""
+"""The mower's keyword arguments of :func:`grow` (and :func:`hours_for_share`) and their defaults: the
+schema's (:data:`lawnsim.options.RUN_OPTIONS`), but for the realistic mower that growth runs."""
 
 
 def growth_mower(dt, cutting_model, cutting_width, battery, strategy, body_radius, edge_every, **driving):
@@ -620,10 +623,31 @@ def growth_mower(dt, cutting_model, cutting_width, battery, strategy, body_radiu
                           driving_settings(**driving))
 
 
-def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strategy, cutting_width, battery,
-          sample_every_s, thresholds_mm, quantiles, window_start_s, frame_times_s, progress, max_redraws, hours, dt,
-          cutting_model, body_radius, edge_every, **driving):
-    """:func:`grow`, with ``hours`` [h], one window length per run (``None``: the schedule's for every run)."""
+@dataclass(frozen=True)
+class _GrowthRuns:
+    """A growth call checked and prepared once (:func:`_prepare_growth`): the runs of :func:`_run_growth`,
+    once for :func:`grow`, once a bisection step for :func:`hours_for_share`."""
+
+    prepared: PreparedRun
+    schedule: Schedule
+    grass: Grass
+    master: int | None
+    seeds: np.ndarray
+    days: int
+    growth: Growth
+    sample_t: np.ndarray
+    frames: np.ndarray
+    all_t: np.ndarray
+    snap: np.ndarray
+    thresholds: np.ndarray
+    quantiles: np.ndarray
+    window_start_s: float
+
+
+def _prepare_growth(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strategy, cutting_width, battery,
+                    sample_every_s, thresholds_mm, quantiles, window_start_s, frame_times_s, max_redraws, dt,
+                    cutting_model, body_radius, edge_every, **driving) -> _GrowthRuns:
+    """:func:`grow`'s arguments checked, each once, and its run prepared (:func:`lawnsim.inputs.prepare`)."""
     if not isinstance(schedule, Schedule):
         raise TypeError(f"schedule must be a lawnsim.growth.Schedule, got {type(schedule).__name__}")
     if not isinstance(grass, Grass):
@@ -643,7 +667,7 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     runs = len(seeds)
     days = int(math.ceil(duration_s / DAY_S))
     growth = grass.record(days)
-    sample_every_s = _number("sample_every_s", sample_every_s, low=0.0, strict=True)
+    sample_every_s = OPTIONS["sample_every_s"].check(sample_every_s)
     if duration_s / sample_every_s > MAX_SAMPLES:
         raise ValueError(f"sample_every_s = {sample_every_s:g} s gives {duration_s / sample_every_s:.3g} samples; "
                          f"the limit is {MAX_SAMPLES:,}")
@@ -655,39 +679,46 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
     snap = np.full(len(all_t), -1, dtype=np.int64)
     snap[np.searchsorted(all_t, frames)] = np.arange(len(frames))
     one_third = grass.one_third_height_mm
-    extra = sorted({_number("thresholds_mm", h, low=0.0) for h in np.atleast_1d(np.asarray(thresholds_mm, float))})
+    extra = sorted({_number("thresholds_mm", h, Range(0.0)) for h in np.atleast_1d(np.asarray(thresholds_mm, float))})
     thresholds = np.array([one_third, *[h for h in extra if h != one_third]], dtype=np.float64)
-    quantiles = np.array(sorted({_number("quantiles", q, low=0.0) for q in np.atleast_1d(quantiles)}), dtype=float)
+    quantiles = np.array(sorted({_number("quantiles", q, Range(0.0)) for q in np.atleast_1d(quantiles)}), dtype=float)
     if quantiles.size and quantiles[-1] > 1:
         raise ValueError(f"quantiles must lie in [0, 1], got {shown(quantiles[-1])}")
-    window_start_s = _number("window_start_s", window_start_s, low=0.0)
+    window_start_s = OPTIONS["window_start_s"].check(window_start_s)
     if window_start_s >= duration_s:
         raise ValueError(f"window_start_s must be < duration_s = {duration_s:g}, got {shown(window_start_s)}")
-    hours = np.full(runs, schedule.hours_per_day) if hours is None else np.asarray(hours, dtype=float)
 
-    rows, cols = ground.shape
-    k = params.pixels_per_cell
-    pixel_shape = (rows * k, cols * k)
-    pixels = pixel_shape[0] * pixel_shape[1]
+    # the timer sends the mower home when a window closes, battery or not: the way home always
+    prepared = prepare(ground, params, model, check_max_redraws(max_redraws), home=True)
+    pixels = prepared.pixel_shape[0] * prepared.pixel_shape[1]
     S, K, Q, M = len(all_t), len(thresholds), len(quantiles), len(frames)
-    event_rows = days * 64 + 16
-    space = kernel_space(ground, params, model)  # the map's cells, or the body's grid of one cell per pixel
     check_memory(
         {"the samples": 8 * runs * S * (2 + K + Q), "the per-pixel maps": 8 * runs * pixels * 2,
-         "the height frames": 8 * runs * M * pixels, "the events": 16 * runs * event_rows,
-         "the runs' own maps": 8 * 3 * pixels * min(runs, _threads()) + 16 * path_buffer_size(*space.shape)},
+         "the height frames": 8 * runs * M * pixels, "the events": 16 * runs * _event_rows(days),
+         "the runs' own maps": 8 * 3 * pixels * min(runs, _threads()) + prepared.path_bytes},
         "use fewer runs, a longer sample_every_s, fewer frame_times_s or a smaller n",
     )
-    max_redraws = check_max_redraws(max_redraws)
-    grounds = ground_record(ground, model, params)  # as simulate builds them
-    if model.battery is None:  # the timer sends the mower home when a window closes, battery or not
-        grounds = grounds._replace(home=distance_tree(space.free, space.station_cell).astype(np.int32))
-    motion = motion_record(ground, params, max_redraws, model)
-    machine = machine_record(ground, params, model)
-    plan = plan_record(ground, params, model)
-    behaviour = behaviour_record(ground, params, model)
-    batch = growth_runs(seeds, 3600.0 * hours, schedule.record(), growth, window_start_s, all_t, thresholds, quantiles,
-                        snap)
+    return _GrowthRuns(prepared, schedule, grass, master, seeds, days, growth, sample_t, frames, all_t, snap,
+                       thresholds, quantiles, window_start_s)
+
+
+def _event_rows(days: int) -> int:
+    """Room for a run's events at first: a few dozen a day (a longer list is run again with room for all)."""
+    return days * 64 + 16
+
+
+def _run_growth(g: _GrowthRuns, hours, progress) -> GrowthResult:
+    """The runs of a prepared growth call, with ``hours`` [h] one window length per run (``None``: the
+    schedule's for every run)."""
+    run, seeds = g.prepared, g.seeds
+    ground, params, model = run.ground, run.params, run.mower
+    runs = len(seeds)
+    hours = np.full(runs, g.schedule.hours_per_day) if hours is None else np.asarray(hours, dtype=float)
+    pixel_shape = run.pixel_shape
+    S, K, Q, M = len(g.all_t), len(g.thresholds), len(g.quantiles), len(g.frames)
+    event_rows = _event_rows(g.days)
+    batch = growth_runs(seeds, 3600.0 * hours, g.schedule.record(), g.growth, g.window_start_s, g.all_t,
+                        g.thresholds, g.quantiles, g.snap)
     while True:
         out = GrowthOut(
             np.zeros((runs, S)), np.zeros((runs, S)), np.zeros((runs, S, K)), np.zeros((runs, S, Q)),
@@ -695,27 +726,25 @@ def _grow(ground, duration_s, *, schedule, grass, runs, seed, seeds, n, v, strat
             np.zeros((runs, event_rows, 2)), np.zeros((runs, 3), dtype=np.int64), np.zeros(runs, dtype=np.int64),
             np.zeros((runs, 2)), np.zeros(runs, dtype=np.int64), np.zeros(1, dtype=np.uint8),
         )
-        _run_batch(grounds, motion, machine, plan, behaviour, batch, out, progress,
-                   desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
+        _run_batch(run, batch, out, progress, desc=f"{ground.name}, {runs} run{'s' if runs > 1 else ''}")
         if np.any(out.status == records.EVENTS_FULL):
             event_rows = int(out.counter[:, records.N_EVENTS].max())
             continue
         break
-    final = space.to_metres(out.final)  # [m]
-    _raise_for_status(out, ground, seeds, max_redraws, final)
+    final = run.to_metres(out.final)  # [m]
+    _raise_for_status(out, ground, seeds, run.max_redraws, final)
 
     lawn = lawn_pixels(ground, params.n)
-    span = duration_s - window_start_s
+    span = params.duration_s - g.window_start_s
     mean_map = np.where(lawn, out.area / span, np.nan)
     max_map = np.where(lawn, out.peak, np.nan)
-    frames_mm = out.maps
-    is_sample = np.isin(all_t, sample_t)
-    table = _samples_table(ground, model, params, schedule, grass, hours, seeds, all_t, is_sample, out, thresholds,
-                           quantiles)
-    table.attrs.update(master_seed=master, lawn_pixels=int(lawn.sum()), window_start_s=window_start_s)
+    is_sample = np.isin(g.all_t, g.sample_t)
+    table = _samples_table(ground, model, params, g.schedule, g.grass, hours, seeds, g.all_t, is_sample, out,
+                           g.thresholds, g.quantiles)
+    table.attrs.update(master_seed=g.master, lawn_pixels=int(lawn.sum()), window_start_s=g.window_start_s)
     events = [out.events[r, : out.counter[r, records.N_EVENTS]].copy() for r in range(runs)]
-    return GrowthResult(table, mean_map, max_map, frames, frames_mm, events, final, ground, grass, schedule,
-                        params.n, duration_s, window_start_s, seeds)
+    return GrowthResult(table, mean_map, max_map, g.frames, out.maps, events, final, ground, g.grass, g.schedule,
+                        params.n, params.duration_s, g.window_start_s, seeds)
 
 
 def _times(name, values, duration_s) -> np.ndarray:
@@ -732,15 +761,15 @@ def _threads() -> int:
     return numba.get_num_threads()
 
 
-def _run_batch(grounds, motion, machine, plan, behaviour, batch, out, progress, desc):
+def _run_batch(run: PreparedRun, batch, out, progress, desc):
     """One call of the parallel kernel, with a progress bar fed by the samples the runs have taken."""
     total = len(batch.seeds) * len(batch.sample_t)
     with progress_bar(total, progress, desc, "sample", delay=2.0, leave=False) as bar:
         def poll():
             bar.update(int(out.progress.sum()) - bar.n)
 
-        call_kernel(batch_grow, grounds, motion, machine, plan, behaviour, batch, out, stop=out.stop,
-                    poll=poll if progress else None)
+        call_kernel(batch_grow, run.grounds, run.motion, run.machine, run.plan, run.behaviour, batch, out,
+                    stop=out.stop, poll=poll if progress else None)
         poll()
 
 
@@ -890,38 +919,33 @@ def hours_for_share(
         answer). ``attrs`` holds ``master_seed`` and ``evaluations`` (the list of every
         (run, hours, statistic) tried).
     """
-    share = _number("share", share, low=0.0, strict=True)
-    if share > 1:
-        raise ValueError(f"share must be <= 1, got {shown(share)}")
+    share = _number("share", share, Range(0.0, 1.0, low_open=True))
     if statistic not in STATISTICS:
         raise ValueError(f"statistic must be one of {', '.join(STATISTICS)}; got {statistic!r}")
-    lo, hi = (_number("hours_range", h, low=0.0) for h in hours_range)
+    lo, hi = (_number("hours_range", h, Range(0.0)) for h in hours_range)
     if not 0 <= lo < hi <= 24:
         raise ValueError(f"hours_range must satisfy 0 <= low < high <= 24, got ({lo:g}, {hi:g})")
-    if isinstance(steps, bool) or not isinstance(steps, numbers.Integral) or steps < 0:
-        raise ValueError(f"steps must be a whole number >= 0, got {steps!r}")
-    duration_s = _number("weeks", weeks, low=0.0, strict=True) * WEEK_S
-    burn_in_s = DAY_S * _number("burn_in_days", burn_in_days, low=0.0)
-    master, seeds = run_seeds(seed, runs)
+    steps = _number("steps", steps, Range(0, whole=True))
+    duration_s = OPTIONS["weeks"].check(weeks) * WEEK_S
+    burn_in_s = DAY_S * OPTIONS["burn_in_days"].check(burn_in_days)
     schedule = Schedule(hi, start_hour, days)
-    low = np.full(len(seeds), lo)
-    high = np.full(len(seeds), hi)
-    achieved = np.full(len(seeds), np.nan)
-    evaluations = []
-
     options = dict(MOWER_OPTIONS)
     unknown = set(mower) - set(options)
     if unknown:
         raise TypeError(f"hours_for_share got an unexpected keyword argument {sorted(unknown)[0]!r}")
     options.update(mower)
-    model = growth_mower(**{key: options[key] for key in ("dt", "cutting_model", "cutting_width", "battery",
-                                                            "strategy", "body_radius", "edge_every")},
-                         **{key: options[key] for key in DRIVING_OPTIONS})
+    # checked and prepared once: every step runs the same mower on the same map, only the hours change
+    prepared = _prepare_growth(ground, duration_s, schedule=schedule, grass=grass, runs=runs, seed=seed, seeds=None,
+                               sample_every_s=sample_every_s, thresholds_mm=(), quantiles=(), window_start_s=0.0,
+                               frame_times_s=(), **options)
+    master, seeds, model = prepared.master, prepared.seeds, prepared.prepared.mower
+    low = np.full(len(seeds), lo)
+    high = np.full(len(seeds), hi)
+    achieved = np.full(len(seeds), np.nan)
+    evaluations = []
 
     def evaluate(hours):
-        result = _grow(ground, duration_s, schedule=schedule, grass=grass, runs=len(seeds), seed=master, seeds=None,
-                       sample_every_s=sample_every_s, thresholds_mm=(), quantiles=(), window_start_s=0.0,
-                       frame_times_s=(), progress=progress, hours=hours, **options)
+        result = _run_growth(prepared, hours, progress)
         stats = steady_state(result.samples, burn_in_s)[statistic].to_numpy()
         evaluations.extend(zip(range(len(seeds)), hours.tolist(), stats.tolist()))
         return stats

@@ -10,8 +10,8 @@ long run within a fraction of a second.
 
 from __future__ import annotations
 
+import functools
 import math
-import numbers
 import os
 import queue
 import threading
@@ -19,24 +19,24 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._kernels.paths import path_buffer_size
 from ._kernels.records import BOUNCE_CODES, TODAYS_DRIVING, Behaviour, Ground, Machine, Motion, Plan
 from .battery import no_home_tree
 from .body import Workspace, workspace
 from .coverage import lawn_pixel_count, pixels_per_cell
-from .defaults import DEFAULT_N, MAX_MOVES, MAX_PIXELS, MAX_REDRAWS_LIMIT, MAX_STEPS, MAX_TRAVEL_CELLS
+from .defaults import MAX_MOVES, MAX_PIXELS, MAX_STEPS, MAX_TRAVEL_CELLS
+from .defaults import default_pixels_per_metre  # noqa: F401  (where it was)
 from .driving import chord_length_m
 from .edges import edge_route
 from .first_use import announce_compiling
 from .maps import GroundMap
 from .mower import Mower
-from .options import shown
+from .options import OPTIONS, shown
 from .seeds import short_repr
-from .planning import distance_tree
 
 __all__ = [
-    "MemoryLimitError", "Parameters", "TrappedError", "behaviour_record", "call_kernel", "check_memory",
-    "check_parameters", "check_max_redraws", "ground_record", "kernel_space", "machine_record", "motion_record",
-    "plan_record", "trapped_error",
+    "MemoryLimitError", "Parameters", "PreparedRun", "TrappedError", "behaviour_record", "call_kernel", "check_memory",
+    "check_parameters", "check_max_redraws", "machine_record", "plan_record", "prepare", "trapped_error",
 ]
 
 MIN_SPIRAL_PITCH_CELLS = 1e-6  # the spiral's angle steps divide by its pitch: below this they lose all precision
@@ -76,7 +76,9 @@ class Parameters:
 
 
 def check_parameters(ground: GroundMap, duration_s, dt, n, v) -> Parameters:
-    """Validate simulation parameters and return them normalised.
+    """Validate simulation parameters and return them normalised: each by its option in
+    :data:`lawnsim.options.OPTIONS` (``n=None``: the map's default), then what joins them (the step
+    ``v*dt``, the steps, the pixels, the distance driven).
 
     Raises
     ------
@@ -85,26 +87,15 @@ def check_parameters(ground: GroundMap, duration_s, dt, n, v) -> Parameters:
     """
     if not isinstance(ground, GroundMap):
         raise TypeError(f"ground must be a GroundMap (see lawnsim.read_map), got {type(ground).__name__}")
-    duration_s = _real("duration_s", duration_s)
-    if duration_s < 0:
-        raise ValueError(f"duration_s must be >= 0, got {duration_s}")
-    if dt is not None:
-        dt = _real("dt", dt)
-        if dt <= 0:
-            raise ValueError(f"dt must be > 0 (or None for exact motion), got {dt}")
-    v = _real("v", v)
-    if v <= 0:
-        raise ValueError(f"v must be > 0, got {v}")
+    duration_s = OPTIONS["duration_s"].check(duration_s)
+    dt = OPTIONS["dt"].check(dt)
+    v = OPTIONS["v"].check(v)
     if dt is not None and not 0 < v * dt < math.inf:
         raise ValueError(
             f"the step v*dt = {v:g} m/s x {dt:g} s {'underflows to 0' if v * dt == 0 else 'overflows'}; "
             f"use a {'larger' if v * dt == 0 else 'smaller'} v or dt"
         )
-    if n is None:
-        n = default_pixels_per_metre(ground)
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
-        raise ValueError(f"n must be a whole number >= 1, got {short_repr(n)}")
-    n = int(n)
+    n = OPTIONS["n"].value_for(n, ground)
     k = pixels_per_cell(ground, n)
     pixels = ground.free.size * k * k
     if pixels > MAX_PIXELS:
@@ -131,40 +122,10 @@ def check_parameters(ground: GroundMap, duration_s, dt, n, v) -> Parameters:
     return Parameters(duration_s, dt, n, v, steps, k)
 
 
-def default_pixels_per_metre(ground: GroundMap) -> int:
-    """The default ``n``: :data:`lawnsim.defaults.DEFAULT_N` (5) if it puts a whole number of pixels in a
-    cell, else the smallest number above it that does (10 for 0.1 m cells, 8 for 0.25 m)."""
-    for n in range(DEFAULT_N, 100 * DEFAULT_N + 1):
-        k = n * ground.cell_size
-        if abs(k - round(k)) <= 1e-9 * max(1.0, k) and round(k) >= 1:
-            return n
-    raise ValueError(
-        f"no n between {DEFAULT_N} and {100 * DEFAULT_N} pixels per metre puts a whole number of pixels in a "
-        f"cell of {ground.cell_size:g} m: give n"
-    )
-
-
 def check_max_redraws(max_redraws) -> int:
     """``max_redraws`` as an int: a whole number in ``[1, MAX_REDRAWS_LIMIT]`` (the kernels take an int64,
-    and a trapped robot must give up in bounded time)."""
-    if (isinstance(max_redraws, bool) or not isinstance(max_redraws, numbers.Integral)
-            or not 1 <= max_redraws <= MAX_REDRAWS_LIMIT):
-        raise ValueError(
-            f"max_redraws must be a whole number in [1, {MAX_REDRAWS_LIMIT:,}], got {short_repr(max_redraws)}"
-        )
-    return int(max_redraws)
-
-
-def _real(name: str, value) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a number, got {short_repr(value)}")
-    try:
-        value = float(value)
-    except OverflowError:  # an int beyond the float range, 10**400
-        raise ValueError(f"{name} must be finite, got {short_repr(value)}") from None
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
-    return value
+    and a trapped robot must give up in bounded time), by its option."""
+    return OPTIONS["max_redraws"].check(max_redraws)
 
 
 def memory_limit_bytes() -> int:
@@ -195,36 +156,110 @@ def check_memory(needs: dict[str, int], advice: str) -> None:
 # -- the kernels' records ---------------------------------------------------------------------
 
 
-def kernel_space(ground: GroundMap, params: Parameters | None, mower: Mower | None) -> Workspace:
-    """The grid the kernels move the mower's centre on (:func:`lawnsim.body.workspace`): the map's
-    cells for a point mower, the body's configuration space at one cell per pixel with a body."""
-    body = 0.0 if mower is None else mower.body_radius
-    return workspace(ground, None if params is None else params.n, body)
+class PreparedRun:
+    """A checked model on a map, made once into what the kernels take.
+
+    :func:`prepare` builds it; :func:`lawnsim.simulate`, :func:`lawnsim.run_many`,
+    :func:`lawnsim.grow` (and :func:`lawnsim.hours_for_share` across all its steps) and the
+    sweeps' tasks (through ``run_many``) read their records, buffers' sizes and memory needs
+    from it, so that each is computed once a call, by one recipe.
+
+    Attributes
+    ----------
+    ground : GroundMap
+    params : Parameters
+    mower : Mower
+    max_redraws : int
+    space : Workspace
+        The grid the kernels move the mower's centre on (:func:`lawnsim.body.workspace`): the
+        map's cells for a point mower, the body's configuration space at one cell per pixel.
+    home : bool
+        Whether the kernels get the way home (a battery, or a timer that sends the mower home).
+    path_rows : int
+        Rows of the way home's path buffer (:func:`lawnsim._kernels.paths.path_buffer_size`), 0
+        without a way home.
+
+    The lawn's pixels (:attr:`lawn_pixels`) and the five records (:attr:`grounds`, :attr:`motion`, :attr:`machine`, :attr:`plan`,
+    :attr:`behaviour`) are built on first use (the seed model's kernel takes three), once.
+    """
+
+    def __init__(self, ground: GroundMap, params: Parameters, mower: Mower, max_redraws: int, home: bool):
+        self.ground, self.params, self.mower, self.max_redraws = ground, params, mower, max_redraws
+        self.space = workspace(ground, params.n, mower.body_radius)
+        self.home = bool(home)
+        self.path_rows = path_buffer_size(*self.space.shape) if self.home else 0
+
+    @functools.cached_property
+    def lawn_pixels(self) -> int:
+        """Lawn pixels of the coverage map."""
+        return lawn_pixel_count(self.ground, self.params.n)
+
+    @property
+    def pixel_shape(self) -> tuple[int, int]:
+        """Shape of the coverage map: ``(rows * k, cols * k)`` for ``k`` pixels a cell."""
+        rows, cols = self.ground.shape
+        return rows * self.params.pixels_per_cell, cols * self.params.pixels_per_cell
+
+    @property
+    def way_home_bytes(self) -> int:
+        """Memory [bytes] of the way home: its shortest-path tree (8 bytes a cell of the kernels' grid)."""
+        return 8 * self.space.free.size if self.home else 0
+
+    @property
+    def path_bytes(self) -> int:
+        """Memory [bytes] of one run's path buffer home (16 bytes a row)."""
+        return 16 * self.path_rows
+
+    @functools.cached_property
+    def grounds(self) -> Ground:
+        """The map as the kernels take it: cells, the station in cells, the way home."""
+        space = self.space
+        home = space.home_tree() if self.home else no_home_tree()
+        return Ground(space.free, space.lawn, space.cell, space.station[0], space.station[1], home)
+
+    @functools.cached_property
+    def motion(self) -> Motion:
+        """Speed in cells per second; steps (stepped) or the duration alone (exact)."""
+        params = self.params
+        v = self.space.length_in_cells(params.v)
+        if params.dt is None:
+            return Motion(v, True, 0.0, 0, params.duration_s, self.max_redraws, MAX_MOVES)
+        return Motion(v, False, params.dt, params.n_steps, params.duration_s, self.max_redraws, MAX_MOVES)
+
+    @functools.cached_property
+    def machine(self) -> Machine:
+        """The cutter in cells and pixels per cell; the battery on the motion's clock (steps when stepped)."""
+        return machine_record(self.space, self.params, self.mower)
+
+    @functools.cached_property
+    def plan(self) -> Plan:
+        """The strategy's code, its route [cells], its parameters and the edge pass [cells]."""
+        return plan_record(self.ground, self.space, self.params, self.mower)
+
+    @functools.cached_property
+    def behaviour(self) -> Behaviour:
+        """The driving options in the kernels' units."""
+        return behaviour_record(self.space, self.mower)
+
+    def to_metres(self, cells: np.ndarray) -> np.ndarray:
+        """Positions [cells of the kernels' grid] in metres."""
+        return self.space.to_metres(cells)
 
 
-def ground_record(ground: GroundMap, mower: Mower, params: Parameters | None = None) -> Ground:
-    """The map as the kernels take it: cells, the station in cells, the way home with a battery."""
-    space = kernel_space(ground, params, mower)
-    home = _home_tree(space) if mower.battery is not None else no_home_tree()
-    return Ground(space.free, space.lawn, space.cell, space.station[0], space.station[1], home)
+def prepare(ground: GroundMap, params: Parameters, mower: Mower, max_redraws: int, *, home: bool | None = None
+            ) -> PreparedRun:
+    """``(ground, checked options)`` -> :class:`PreparedRun`, what the kernels need.
+
+    ``params`` from :func:`check_parameters`, ``mower`` from :func:`lawnsim.mower.mower_settings`,
+    ``max_redraws`` from :func:`check_max_redraws`: nothing is checked again. ``home``: give the
+    kernels the way home (default: with a battery; ``grow`` asks it always, its timer sends the
+    mower home).
+    """
+    return PreparedRun(ground, params, mower, max_redraws, mower.battery is not None if home is None else home)
 
 
-def _home_tree(space: Workspace) -> np.ndarray:
-    """For every cell of the kernels' grid, the next cell on a shortest path to the station's cell."""
-    return distance_tree(space.free, space.station_cell).astype(np.int32)
-
-
-def motion_record(ground: GroundMap, params: Parameters, max_redraws: int, mower: Mower | None = None) -> Motion:
-    """Speed in cells per second; steps (stepped) or the duration alone (exact)."""
-    v = kernel_space(ground, params, mower).length_in_cells(params.v)
-    if params.dt is None:
-        return Motion(v, True, 0.0, 0, params.duration_s, max_redraws, MAX_MOVES)
-    return Motion(v, False, params.dt, params.n_steps, params.duration_s, max_redraws, MAX_MOVES)
-
-
-def machine_record(ground: GroundMap, params: Parameters, mower: Mower) -> Machine:
+def machine_record(space: Workspace, params: Parameters, mower: Mower) -> Machine:
     """The cutter in cells and pixels per cell; the battery on the motion's clock (steps when stepped)."""
-    space = kernel_space(ground, params, mower)
     radius = space.length_in_cells(mower.radius)
     run = charge = 0.0
     battery = mower.battery
@@ -243,12 +278,11 @@ def machine_record(ground: GroundMap, params: Parameters, mower: Mower) -> Machi
     return Machine(int(space.pixels), float(radius), float(run), float(charge))
 
 
-def plan_record(ground: GroundMap, params: Parameters, mower: Mower) -> Plan:
+def plan_record(ground: GroundMap, space: Workspace, params: Parameters, mower: Mower) -> Plan:
     """The strategy's code, its route [cells], its parameters by name and the edge pass [cells].
 
     A route strategy plans on the kernels' grid (:meth:`lawnsim.body.Workspace.ground_map`:
     the map itself for a point mower, the body's configuration space with a body)."""
-    space = kernel_space(ground, params, mower)
     strategy = mower.strategy
     route = np.empty((0, 2), dtype=np.float64)
     if strategy.plan is not None:
@@ -286,7 +320,7 @@ def _onto_half_cells(points: np.ndarray) -> np.ndarray:
     return np.where(np.abs(points - half) < 1e-9, half, points)
 
 
-def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Behaviour:
+def behaviour_record(space: Workspace, mower: Mower) -> Behaviour:
     """The driving options (:mod:`lawnsim.driving`) in the kernels' units: cells, radians, seconds;
     :data:`lawnsim._kernels.records.TODAYS_DRIVING` (the neutral values) for today's mower.
 
@@ -296,7 +330,6 @@ def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Beh
     d = mower.driving
     if d.is_default:
         return TODAYS_DRIVING
-    space = kernel_space(ground, params, mower)
     c = space.map_cell / space.split  # [m] a cell of the kernels' grid (the body's finer grid with a body)
     lo, hi = d.turn_range_deg if d.turn_range_deg is not None else (0.0, 0.0)
     slip = d.slip
@@ -316,11 +349,6 @@ def behaviour_record(ground: GroundMap, params: Parameters, mower: Mower) -> Beh
         bool(d.drifts),
         True,
     )
-
-
-def lawn_pixels_of(ground: GroundMap, params: Parameters) -> int:
-    """Lawn pixels of the run's coverage map."""
-    return lawn_pixel_count(ground, params.n)
 
 
 # -- calling a kernel ---------------------------------------------------------------------------

@@ -30,6 +30,22 @@ def pytest_report_header(config):
             f" (NPY_DISABLE_CPU_FEATURES={' '.join(disabled) or 'unset'})")
 
 
+def pytest_sessionstart(session):
+    """Under pytest-xdist, compile the kernels once (``lawnsim warmup``) before the workers start.
+
+    Each kernel compiles to one specialization whatever the options (tests/test_kernel_types.py),
+    so after this the workers and the notebooks' kernels load every kernel from numba's disk cache
+    instead of compiling the same ones side by side on both cores. Runs in the controller only;
+    without ``-n`` the tests compile as they go, as before."""
+    import subprocess
+    import sys
+
+    config = session.config
+    if hasattr(config, "workerinput") or not getattr(config.option, "numprocesses", None):
+        return
+    subprocess.run([sys.executable, "-m", "lawnsim", "warmup"], check=True, stdout=subprocess.DEVNULL)
+
+
 def pytest_collection_modifyitems(session, config, items):
     """The notebooks' reruns first: the longest tests (about a minute each), so that under pytest-xdist
     (`make test` runs ``-n logical --dist worksteal``) the other worker takes the short tests beside them

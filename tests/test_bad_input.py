@@ -62,22 +62,22 @@ CLI_CASES = [
                                                                     "the limit is 2,147,483,646 steps a run"),
     (["simulate", "{simple}", "--hours", "1e306"], "argument --hours: 1e306 hours is more than 1.8e+308 s"),
     (["simulate", "{simple}", "--checkpoints", "1e308h"], "argument --checkpoints: 1e308h is more than 1.8e+308 s"),
-    (["simulate", "{simple}", "--battery", "1e308,1e308"], "argument --battery: RUN_MIN must be a finite number of "
+    (["simulate", "{simple}", "--battery", "1e308,1e308"], "argument --battery: run_min must be a finite number of "
                                                            "minutes (at most 2.996e+306)"),
     (["simulate", "{simple}", "--v", "1e308", "--dt", "10", "--seconds", "1"], "the step v·dt is not finite"),
     (["simulate", "{simple}", "--v", "1e-320", "--dt", "1e-10", "--seconds", "1e-9"], "the step v·dt underflows to 0 m"),
     # sizes beyond the limits, checked before anything is allocated
-    (["simulate", "{simple}", "--runs", "1000000000000"], "argument --runs: must be at most 1,000,000 runs per call"),
-    (["simulate", "{simple}", "--runs", DIGITS_31], "argument --runs: must be at most 1,000,000 runs per call"),
-    (["simulate", "{simple}", "--runs", "1" * 120], "argument --runs: far too large"),
-    (["compare", "{simple}", "--runs", "1000000000000"], "argument --runs: must be at most 1,000,000 runs per call"),
+    (["simulate", "{simple}", "--runs", "1000000000000"], "argument --runs: must be a whole number in [1, 1,000,000], got 1"),
+    (["simulate", "{simple}", "--runs", DIGITS_31], "argument --runs: must be a whole number in [1, 1,000,000], got 1"),
+    (["simulate", "{simple}", "--runs", "1" * 120], "argument --runs: must be a whole number in [1, 1,000,000], got 111111111111...111111 (120 characters)"),
+    (["compare", "{simple}", "--runs", "1000000000000"], "argument --runs: must be a whole number in [1, 1,000,000], got 1"),
     (["simulate", "{simple}", "--n", "16384"], "--n 16384 gives a coverage map of 5,368,709,120 pixels for "),
     (["simulate", "{simple}", "--n", DIGITS_31], "gives a coverage map of about 1e61 pixels"),
     (["simulate", "{simple}", "--minutes", "1", "--strategy", "boustrophedon", "--cutting-model", "disc",
       "--cutting-width", "1e-7"], "lanes on 'simple'; the limit is 1,000,000 (use a larger --cutting-width"),
     # argparse reading a negative value as an option
-    (["simulate", "{simple}", "--battery", "-1,5"], "argument --battery: RUN_MIN must be > 0 min, got -1"),
-    (["simulate", "{simple}", "--battery=-1,5"], "argument --battery: RUN_MIN must be > 0 min, got -1"),
+    (["simulate", "{simple}", "--battery", "-1,5"], "argument --battery: run_min must be > 0 min, got -1"),
+    (["simulate", "{simple}", "--battery=-1,5"], "argument --battery: run_min must be > 0 min, got -1"),
     (["simulate", "{simple}", "--hours", "-1e3"], "argument --hours: must be >= 0, got -1e3"),
     (["simulate", "{simple}", "--hour", "-inf"], "argument --hours: must be finite, got -inf"),
     (["simulate", "{simple}", "--seed", "-1e3"], "argument --seed: not a whole number: '-1e3'"),
@@ -105,10 +105,10 @@ CLI_CASES = [
     (["simulate", "{simple}", "--checkpoints", "1h,"], "argument --checkpoints: an empty time in '1h,'"),
     (["simulate", "{simple}", "--checkpoints", "1y"], "argument --checkpoints: not a time: '1y' (a number of seconds, "
                                                       "or one with a unit s, m or min, h, d, w"),
-    (["simulate", "{simple}", "--battery", "70,-5"], "argument --battery: CHARGE_MIN must be >= 0 min, got -5"),
-    (["simulate", "{simple}", "--battery", "5,abc"], "argument --battery: CHARGE_MIN: not a number: 'abc'"),
-    (["simulate", "{simple}", "--battery", "70"], "argument --battery: expected RUN_MIN,CHARGE_MIN in minutes"),
-    (["simulate", "{simple}", "--seed", "4294967296"], "argument --seed: must be at most 4,294,967,295"),
+    (["simulate", "{simple}", "--battery", "70,-5"], "argument --battery: charge_min must be >= 0 min, got -5"),
+    (["simulate", "{simple}", "--battery", "5,abc"], "argument --battery: must be RUN_MIN,CHARGE_MIN, e.g. 70,60; got '5,abc'"),
+    (["simulate", "{simple}", "--battery", "70"], "argument --battery: must be RUN_MIN,CHARGE_MIN, e.g. 70,60; got '70'"),
+    (["simulate", "{simple}", "--seed", "4294967296"], "argument --seed: must be a whole number in [0, 4,294,967,295], got 4294967296"),
     (["simulate", "{simple}", "--hours", "1e300", "--dt", "1e300"], "more than a run may drive"),
     # conflicting options
     (["simulate", "{simple}", "--strategy", "spiral", "--exact"], "--strategy spiral needs a time step: use --dt, "
@@ -446,8 +446,8 @@ def _script(*argv, timeout=60, **kwargs):
 @pytest.mark.parametrize(
     ("argv", "fragment"),
     [
-        (["simulate", MAPS / "simple.csv", "--battery", "-1,5"], "argument --battery: RUN_MIN must be > 0 min"),
-        (["simulate", MAPS / "simple.csv", "--runs", DIGITS_31], "argument --runs: must be at most 1,000,000"),
+        (["simulate", MAPS / "simple.csv", "--battery", "-1,5"], "argument --battery: run_min must be > 0 min"),
+        (["simulate", MAPS / "simple.csv", "--runs", DIGITS_31], "argument --runs: must be a whole number in [1, 1,000,000]"),
     ],
 )
 def test_console_script_bad_input(argv, fragment):

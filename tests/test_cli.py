@@ -89,13 +89,13 @@ def _bad(tmp_path):
         (["simulate", "{bad}"], "bad.csv:2:3: unknown symbol 'Q'"),
         (["simulate", "{simple}", "--dt", "0"], "argument --dt: must be > 0"),
         (["simulate", "{simple}", "--dt", "abc"], "argument --dt: not a number"),
-        (["simulate", "{simple}", "--n", "0"], "argument --n: must be >= 1"),
+        (["simulate", "{simple}", "--n", "0"], "argument --n: must be a whole number >= 1, got 0"),
         (["simulate", "{simple}", "--hours", "-1"], "argument --hours: must be >= 0"),
         (["simulate", "{simple}", "--minutes", "nan"], "argument --minutes: must be finite"),
         (["simulate", "{simple}", "--hours", "1", "--minutes", "5"], "not allowed with argument"),
-        (["simulate", "{simple}", "--runs", "0"], "argument --runs: must be >= 1"),
-        (["simulate", "{simple}", "--seed", "-3"], "argument --seed: must be >= 0"),
-        (["simulate", "{simple}", "--seed", "99999999999"], "argument --seed: must be at most 4,294,967,295"),
+        (["simulate", "{simple}", "--runs", "0"], "argument --runs: must be a whole number in [1, 1,000,000], got 0"),
+        (["simulate", "{simple}", "--seed", "-3"], "argument --seed: must be a whole number in [0, 4,294,967,295], got -3"),
+        (["simulate", "{simple}", "--seed", "99999999999"], "argument --seed: must be a whole number in [0, 4,294,967,295], got 99999999999"),
         (["simulate", "{simple}", "--checkpoints", "30x"], "argument --checkpoints: not a time: '30x'"),
         (["simulate", "{simple}", "--frobnicate"], "unrecognized arguments: --frobnicate"),
         (["simulate", "{simple}", "{simple}"], "unrecognized arguments: "),
@@ -176,8 +176,8 @@ def test_realistic_mower_options(capsys, maps_dir):
     [
         (["--cutting-width", "0.3"], "--cutting-width goes with --cutting-model disc"),
         (["--cutting-model", "laser"], "argument --cutting-model: invalid choice: 'laser'"),
-        (["--battery", "70"], "argument --battery: expected RUN_MIN,CHARGE_MIN in minutes"),
-        (["--battery", "0,60"], "argument --battery: RUN_MIN must be > 0 min, got 0"),
+        (["--battery", "70"], "argument --battery: must be RUN_MIN,CHARGE_MIN, e.g. 70,60; got '70'"),
+        (["--battery", "0,60"], "argument --battery: run_min must be > 0 min, got 0"),
         (["--exact", "--dt", "1"], "argument --dt: not allowed with argument --exact"),
         (["--cutting-model", "disc", "--cutting-width", "-1"], "argument --cutting-width: must lie in (0, 100], got -1"),
     ],
@@ -297,4 +297,5 @@ def test_the_cli_parses_a_schema_option_once(capsys, maps_dir, monkeypatch):
     assert main(["simulate", str(maps_dir / "simple.csv"), "--minutes", "1", "--seed", "1", "--body-radius", "0.1",
                  "--heading-noise", "0.05", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["body_radius"] == 0.1
-    assert sorted(calls) == ["body_radius", "heading_noise"]
+    assert {"body_radius", "heading_noise", "seed"} <= set(calls)  # what was typed (click also converts defaults)
+    assert len(calls) == len(set(calls)), calls  # each once

@@ -98,8 +98,8 @@ def test_weekdays_may_be_written_out(days, numbers):
 
 
 @pytest.mark.parametrize(("call", "message"), [
-    (lambda: growth.Schedule(24.0000001), "hours_per_day must be <= 24, got 24.0000001"),
-    (lambda: growth.Schedule(5, start_hour=24.000000001), "start_hour must be < 24, got 24.000000001"),
+    (lambda: growth.Schedule(24.0000001), "hours_per_day must lie in (0, 24], got 24.0000001"),
+    (lambda: growth.Schedule(5, start_hour=24.000000001), "start_hour must lie in [0, 24), got 24.000000001"),
     (lambda: growth.Grass(cutting_height_mm=30, max_height_mm=150, start_height_mm=150.00000001),
      "got 150.00000001"),
 ], ids=["hours", "start", "start height"])
@@ -125,7 +125,7 @@ JOB_REFUSED = [
     (dict(grid={"n": list(range(1, 200_002))}), "grid.n: 200,001 values; the limit is 100,000 points a sweep"),
     (dict(checkpoints_s={"every": 1e-6}), "checkpoints every 1e-06 s until 86400 s are 86,400,000,001 checkpoints"),
     (dict(checkpoints_s=[t * 0.5 for t in range(100_001)]), "100,001 checkpoints; the limit is 100,000 a point"),
-    (dict(runs=2_000_000), "runs: point 0 asks for 2,000,000 runs; the limit is 1,000,000 a point, as for run_many"),
+    (dict(runs=2_000_000), "runs: must be a whole number in [1, 1,000,000], got 2000000"),
     (dict(runs=900_000, checkpoints_s={"every": 60}), "this sweep's tables need 145 GiB (the curves table 145 GiB)"),
     (dict(dt=1e-6), "duration 86400 s at dt 1e-06 s is 8.64e+10 steps a run; the limit is 2,147,483,646"),
 ]
@@ -163,7 +163,7 @@ def test_a_spec_file_too_large_to_run_fails_at_once_and_writes_nothing(tmp_path,
     assert main(["sweep", str(spec), "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert err.startswith("lawnsim: error: ") and err.count("\n") == 1
-    assert "2,000,000 runs; the limit is 1,000,000 a point" in err
+    assert "runs: must be a whole number in [1, 1,000,000], got 2000000" in err
     assert time.perf_counter() - started < 5.0 and not out.exists()
 
 
@@ -379,8 +379,8 @@ def test_a_garden_with_numbers_past_what_a_map_holds_names_the_key(tmp_path, wid
 
 @pytest.mark.parametrize(("line", "fragment"), [
     (f"duration = {BIG}", "duration: must be a finite time in seconds, got 100000000000...000000 (401 characters)"),
-    (f"seed = {BIG}", "seed: must be in [0, 4294967295], got 100000000000...000000 (401 characters)"),
-    (f"runs = {BIG}", "runs: point 0 asks for 100000000000...000000 (401 characters) runs; the limit is 1,000,000"),
+    (f"seed = {BIG}", "seed: must be a whole number in [0, 4,294,967,295], got 100000000000...000000 (401 characters)"),
+    (f"runs = {BIG}", "runs: must be a whole number in [1, 1,000,000], got 100000000000...000000 (401 characters)"),
 ], ids=["duration", "seed", "runs"])
 def test_a_spec_with_a_400_digit_integer_names_the_key(tmp_path, line, fragment):
     path = tmp_path / "spec.toml"

@@ -189,7 +189,7 @@ def test_spiral_has_no_exact_form(simple):
 
 
 def test_unknown_strategy(simple):
-    with pytest.raises(ValueError, match="unknown strategy 'zigzag'; choose one of random, spiral"):
+    with pytest.raises(ValueError, match="^strategy must be one of random, spiral, boustrophedon, greedy; got 'zigzag'$"):
         simulate(simple, 60, strategy="zigzag")
 
 
@@ -218,7 +218,7 @@ def test_cli_compare(capsys, maps_dir):
 
 def test_cli_rejects_unknown_strategy(capsys, maps_dir):
     assert main(["simulate", str(maps_dir / "simple.csv"), "--strategy", "zigzag"]) == 2
-    assert "invalid choice: 'zigzag'" in capsys.readouterr().err
+    assert "argument --strategy: must be one of random, spiral, boustrophedon, greedy; got 'zigzag'" in capsys.readouterr().err
 
 
 # -- registration -------------------------------------------------------------------------------

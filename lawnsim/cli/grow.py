@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ..options import shown
+from ..options import OPTIONS, shown
 from . import core
 from .common import UsageError, driving_of, driving_options, plain, prepare, read_maps
 from .params import MAP_HELP, map_argument, option
@@ -31,10 +31,10 @@ _MOWER = ("runs", "seed", "n", "v", "cutting_width", "battery", "no_battery", "e
 def command():
     """The ``grow`` command."""
     from ..battery import Battery
-    from ..defaults import DEFAULT_CUTTING_WIDTH, DEFAULT_N
+    from ..defaults import DEFAULT_CUTTING_WIDTH
     from ..options import DRIVING_OPTIONS
 
-    defaults = {"n": DEFAULT_N, "cutting_width": DEFAULT_CUTTING_WIDTH, "battery": Battery(70, 60)}
+    defaults = {"cutting_width": DEFAULT_CUTTING_WIDTH, "battery": Battery(70, 60)}  # n: the map's, as simulate's
     params = [map_argument(), option("cell"),
               *(option(name) for name in ("weeks", "run_days", "hours_per_day", "start", "weekdays", "growth",
                                           "temperatures", "cutting_height", "max_height", "start_height",
@@ -66,6 +66,7 @@ def _grow(args) -> str:
 
     prepare(args)
     [(_, ground)] = read_maps([args.map], args.cell)
+    args.n = OPTIONS["n"].value_for(args.n, ground)  # the map's default n, as simulate's (it is printed)
     lines = []
     if args.table is not None and args.table.parent and not args.table.parent.is_dir():
         raise UsageError(f"--table {args.table}: the folder {args.table.parent} does not exist")
