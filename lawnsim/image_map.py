@@ -40,6 +40,7 @@ import numpy as np
 
 from .ground import GroundMap, MapError, check_cell_size, check_cells, label_regions
 from .map_readers import MapReader
+from .options import shown
 
 __all__ = ["DEFAULT_LEGEND", "DEFAULT_TOLERANCE", "MAX_PIXELS", "READER", "SCALE_KEY", "parse_png_map"]
 
@@ -112,7 +113,7 @@ def parse_png_map(
     colours = _legend(legend, source)
     tol = DEFAULT_TOLERANCE if tolerance is None else tolerance
     if isinstance(tol, bool) or not isinstance(tol, (int, np.integer)) or not 0 <= tol <= 255:
-        raise MapError(f"{source}: tolerance must be a whole number in [0, 255], got {tolerance!r}")
+        raise MapError(f"{source}: tolerance must be a whole number in [0, 255], got {_given(tolerance)}")
     if not data.startswith(PNG_SIGNATURE):
         kind = next((what for magic, what in _OTHER_FORMATS.items() if data.startswith(magic)), None)
         shown = f"it is {kind} file" if kind else "it does not start with the PNG signature"
@@ -166,7 +167,7 @@ def _legend(legend: dict | None, source: str) -> dict[str, list[tuple[int, int, 
     merged = dict(DEFAULT_LEGEND)
     if legend is not None:
         if not isinstance(legend, dict):
-            raise MapError(f"{source}: legend must be a dict of {', '.join(CLASSES)} colours, got {legend!r}")
+            raise MapError(f"{source}: legend must be a dict of {', '.join(CLASSES)} colours, got {_given(legend)}")
         for key, value in legend.items():
             if key not in CLASSES:
                 raise MapError(f"{source}: unknown legend class {key!r} (expected {', '.join(CLASSES)})")
@@ -191,7 +192,15 @@ def _rgb(value, key: str, source: str) -> tuple[int, int, int]:
         isinstance(v, (int, np.integer)) and not isinstance(v, bool) and 0 <= v <= 255 for v in value
     ):
         return tuple(int(v) for v in value)
-    raise MapError(f"{source}: legend {key} colour {value!r} is not #rrggbb or (r, g, b) in 0-255")
+    raise MapError(f"{source}: legend {key} colour {_given(value)} is not #rrggbb or (r, g, b) in 0-255")
+
+
+def _given(value) -> str:
+    """A value for a message: numbers and text as given (cut short), anything else by its type, not its repr."""
+    if isinstance(value, (str, bytes, int, float, np.integer, np.floating, tuple, list)) or value is None:
+        return shown(value)
+    return f"a {type(value).__module__}.{type(value).__qualname__}" if type(value).__module__ != "builtins" \
+        else f"a {type(value).__name__}"
 
 
 def _hex(rgb) -> str:
@@ -207,7 +216,7 @@ def _scale(scale, chunk, source: str) -> float:
     if scale is not None:
         if isinstance(scale, bool) or not isinstance(scale, (int, float, np.floating, np.integer)) \
                 or not math.isfinite(scale) or scale <= 0:
-            raise MapError(f"{source}: scale must be a finite number of metres per pixel > 0, got {scale!r}")
+            raise MapError(f"{source}: scale must be a finite number of metres per pixel > 0, got {_given(scale)}")
         return float(scale)
     if chunk is None:
         raise MapError(

@@ -617,3 +617,26 @@ def test_ctrl_c_stops_grow_with_many_runs_within_a_second(runs):
     waited = time.perf_counter() - sent
     assert process.returncode == 130 and err == "lawnsim: interrupted\n", err
     assert waited < 1.0, f"{waited:.2f} s"
+
+
+class _Opaque:
+    """An object whose repr a message must not show."""
+
+    def __repr__(self):
+        return "<_Opaque object at 0x7f00deadbeef>"
+
+
+@pytest.mark.parametrize(("keywords", "message"), [
+    (dict(scale=_Opaque()), "scale must be a finite number of metres per pixel > 0, got a test_hardening._Opaque"),
+    (dict(scale=float("nan")), "scale must be a finite number of metres per pixel > 0, got nan"),
+    (dict(tolerance=1.5), "tolerance must be a whole number in [0, 255], got 1.5"),
+    (dict(legend=_Opaque()), "legend must be a dict of lawn, obstacle, start colours, got a test_hardening._Opaque"),
+    (dict(legend={"lawn": [_Opaque()]}), "legend lawn colour a test_hardening._Opaque is not #rrggbb"),
+], ids=["scale object", "scale nan", "tolerance", "legend object", "colour object"])
+def test_a_png_error_names_a_value_not_an_object_repr(tmp_path, keywords, message):
+    from test_gardens import write_png
+
+    path = write_png(tmp_path / "g.png", ["LLS", "LOL"], scale=0.5)
+    with pytest.raises(lawnsim.MapError) as caught:
+        lawnsim.read_map(path, **keywords)
+    assert message in one_line(caught) and "0x7f" not in str(caught.value)
