@@ -142,30 +142,6 @@ class Times(_Type):
         return times
 
 
-class BatteryType(_Type):
-    """``RUN_MIN,CHARGE_MIN`` in minutes -> :class:`lawnsim.Battery`."""
-
-    name = "battery"
-
-    def parse(self, text):
-        from ..battery import Battery
-
-        parts = text.split(",")
-        if len(parts) != 2:
-            raise ValueError(f"expected RUN_MIN,CHARGE_MIN in minutes, e.g. 70,60; got {typed_text(text)}")
-        values = []
-        for name, part in zip(("RUN_MIN", "CHARGE_MIN"), parts):
-            try:
-                values.append(number(part, "min"))
-            except ValueError as err:
-                raise ValueError(f"{name}: {err}") from None
-        try:
-            return Battery(*values)
-        except ValueError as err:
-            raise ValueError(str(err).replace("battery run_min", "RUN_MIN")
-                             .replace("battery charge_min", "CHARGE_MIN")) from None
-
-
 class PathType(_Type):
     """A path that is not empty."""
 
@@ -197,7 +173,6 @@ class StrategyList(_Type):
 
     def parse(self, text):
         from ..strategies import STRATEGIES
-
         names = [name.strip() for name in text.split(",")]
         if "" in names:
             raise ValueError(f"an empty strategy name in {typed_text(text)}")
@@ -267,13 +242,14 @@ class SchemaType(_Type):
         return self.option.parse(text)
 
 
-def schema_option(option: Option, default=None, *, use_default: bool = False) -> click.Option:
+def schema_option(option: Option, default=None, *, use_default: bool = False, help: str | None = None) -> click.Option:
     """The click option of a schema entry: its flag, metavar, help with its default, and its check.
 
     ``default`` (with ``use_default``) replaces the schema's default for one command (``compare``'s
-    disc cutter); it is shown in the help as the schema's is."""
+    disc cutter); it is shown in the help as the schema's is. ``help`` replaces the schema's words
+    where the command line means more than the library (:data:`CLI_HELP`)."""
     value = default if use_default else option.default
-    text = option.help
+    text = help or option.help
     if value is not None and "default" not in text:
         text += f" (default {value if isinstance(value, str) else shown(value)})"
     if isinstance(option.values, tuple):  # names: the metavar lists them, as argparse's choices did
@@ -319,12 +295,6 @@ MAP_HELP = _MAP_FORMATS
 """What a MAP argument takes, for the help of each command that reads a map."""
 
 
-def _strategies() -> tuple:
-    from ..strategies import STRATEGIES
-
-    return tuple(STRATEGIES)
-
-
 def _exact_strategies() -> tuple:
     from ..strategies import STRATEGIES
 
@@ -340,10 +310,7 @@ def _presets() -> tuple:
 def _cli_options() -> dict[str, Spec]:
     """The options not in :data:`lawnsim.options.OPTIONS` yet, by name (the library's keyword where it has one).
 
-    Built when a command is built: the defaults come from :mod:`lawnsim.defaults` and :mod:`lawnsim.seeds`,
-    which import NumPy."""
-    from ..defaults import DEFAULT_DT, DEFAULT_N, MOWER_SPEED
-    from ..seeds import MAX_RUNS, SEED_LIMIT
+    Built when a command is built: the presets' names come from :mod:`lawnsim.mowers`, which imports NumPy."""
     from ..mowers import PRESETS
 
     bar = "by default: a bar on a terminal, else a line on stderr every 10 s, for jobs longer than a few seconds"
@@ -353,30 +320,15 @@ def _cli_options() -> dict[str, Spec]:
         "minutes": Spec("--minutes", Duration("min", typed=True), "M", "simulated time [min]"),
         "seconds": Spec("--seconds", Duration("s", typed=True), "S", "simulated time [s]"),
         # motion
-        "dt": Spec("--dt", Number("s"), "DT", "time step [s] (default {default} s)", DEFAULT_DT),
         "exact": Spec("--exact", help="exact motion: straight to the wall, no time step", is_flag=True),
-        "n": Spec("--n", Whole(1), "N", f"pixels per metre of the coverage map (default {DEFAULT_N}, or the fewest "
-                  "above it that put a whole number in a cell of the map)"),
-        "v": Spec("--v", Number("m/s"), "V", "speed [m/s] (default {default} m/s)", MOWER_SPEED),
         "cell": Spec("--cell", Number("m"), "M", "cell size [m] of the map: CSV squares' side (default 1), TOML "
                      "rasterisation (default the file's or 0.1), PNG resampling (default one pixel)"),
         # seeds and runs
-        "seed": Spec("--seed", Whole(0, SEED_LIMIT - 1, " (seeds are 32-bit)"), "S",
-                     "master seed of the runs, a whole number in [0, 4,294,967,295], as lawnsim.run_many's seed "
-                     "(default: fresh, printed); each run has its own seed, derived from it, which the output names "
-                     "for lawnsim.simulate(..., seed=)"),
-        "runs": Spec("--runs", Whole(1, MAX_RUNS, " runs per call"), "R",
-                     f"independent runs, at most {MAX_RUNS:,} (default {{default}})", 1),
         # the rest of the mower
-        "battery": Spec("--battery", BatteryType, "RUN_MIN,CHARGE_MIN", "battery and charging station at the "
-                        "start, e.g. 70,60: minutes of cutting on a charge, minutes to charge (default: none)"),
         "mower": Spec("--mower", Names(_presets()), "NAME",
                       f"a real mower's options, each with its source (lawnsim.mowers; {', '.join(PRESETS)}): cutter, "
                       "body, speed, battery, bounce, turning speed, motion noise, edge pass, exact motion and --n 10; "
                       "an option given on the command line overrides the preset's"),
-        "strategy": Spec("--strategy", Names(_strategies()), "NAME",
-                         f"movement strategy: {', '.join(_strategies())} (lawnsim strategies; default {{default}})",
-                         "random"),
         "exact_strategy": Spec("--strategy", Names(_exact_strategies()), "NAME", "movement strategy, one that runs "
                                f"with exact motion: {', '.join(_exact_strategies())} (default {{default}})", "random",
                                dest="strategy"),
@@ -391,10 +343,7 @@ def _cli_options() -> dict[str, Spec]:
         "json": Spec("--json", help="print one JSON object instead of text", is_flag=True),
         "quiet": Spec("--quiet", help=f"no progress ({bar})", is_flag=True),
         # grow: the schedule, the grass, the search
-        "weeks": Spec("--weeks", Number("weeks"), "WEEKS", "simulated weeks (default {default})", 4.0),
         "run_days": Spec("--days", Number("days"), "DAYS", "simulated days (instead of --weeks)", dest="run_days"),
-        "hours_per_day": Spec("--hours-per-day", Number("h"), "H", "length of the daily mowing window [h], at most "
-                              "24 (default {default} h)", 10.0),
         "start": Spec("--start", ClockTime, "HH:MM", "when the window opens, a time of day (default 09:00)", 9.0),
         "weekdays": Spec("--weekdays", None, "DAYS", "days with a window, e.g. mon-fri or mon,wed,fri "
                          "(default all)", "all"),
@@ -442,11 +391,21 @@ def _cli_options() -> dict[str, Spec]:
 _TABLE: dict[str, Spec] = {}
 
 
+CLI_HELP = {  # schema options whose meaning on the command line the schema's words (the library's) do not say
+    "seed": "master seed of the runs, a whole number in [0, 4,294,967,295], as lawnsim.run_many's seed (default: "
+            "fresh, printed); each run has its own seed, derived from it, which the output names for "
+            "lawnsim.simulate(..., seed=)",
+    "runs": "independent runs, at most 1,000,000",
+    "weeks": "simulated weeks",
+}
+
+
 def option(name: str, *, help: str | None = None, **default) -> click.Option:
     """The click option ``name``: the schema's when :data:`lawnsim.options.OPTIONS` has it, else this
     module's table's. ``default=...`` replaces the default for one command."""
     if name in OPTIONS:
-        return schema_option(OPTIONS[name], default.get("default"), use_default="default" in default)
+        return schema_option(OPTIONS[name], default.get("default"), use_default="default" in default,
+                             help=help or CLI_HELP.get(name))
     if not _TABLE:
         _TABLE.update(_cli_options())
     return _TABLE[name].build(default.get("default"), use_default="default" in default, help=help)
