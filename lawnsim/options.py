@@ -10,7 +10,7 @@ From that one declaration come:
   (``body_radius must lie in [0, 100], got -1`` from Python, ``argument --body-radius: must lie
   in [0, 100], got -1`` from the command line, ``grid.body_radius: must lie ...`` from a sweep
   spec): :meth:`Option.check`, :meth:`Option.parse` for the text of a CLI flag;
-- the CLI flags (``--body-radius R``) with their help, metavar and default (:func:`add_cli_options`);
+- the CLI flags (``--body-radius R``) with their help, metavar and default (:func:`lawnsim.cli.params.schema_option`);
 - the keys a sweep spec takes, the options a preset sets (:data:`MOWER_OPTIONS`,
   :data:`DRIVING_OPTIONS`), and the result tables' option columns, their order and their
   defaults (:data:`OPTION_COLUMNS`);
@@ -43,7 +43,7 @@ from .units import WITH_UNIT
 
 __all__ = [
     "DRIVING_OPTIONS", "GRASS_OPTIONS", "MOWER_OPTIONS", "OPTIONS", "OPTION_COLUMNS", "Option", "OptionError",
-    "OptionTypeError", "RUN_OPTIONS", "SCHEDULE_OPTIONS", "Slip", "add_cli_options", "check_options", "markdown_table",
+    "OptionTypeError", "RUN_OPTIONS", "SCHEDULE_OPTIONS", "Slip", "check_options", "markdown_table",
     "option_columns", "register_parser", "takes_driving_options",
 ]
 
@@ -231,7 +231,7 @@ class Option:
         return self.values(value)
 
     def parse(self, text: str):
-        """The value of the CLI flag's text, checked; ``ValueError`` with the predicate (argparse names the flag)."""
+        """The value of the CLI flag's text, checked; ``ValueError`` with the predicate (the command line names the flag)."""
         text = text.strip()
         if isinstance(self.values, Range):
             try:
@@ -519,34 +519,6 @@ def takes_driving_options(function):
     with_driving_options.__signature__ = signature.replace(parameters=[*named, *driving])
     return with_driving_options
 
-
-def add_cli_options(parser, names, *, defaults: dict | None = None) -> None:
-    """Add the CLI flags of the options ``names`` to an argparse parser or group.
-
-    Each flag's ``type`` is :meth:`Option.parse`, so that argparse names the flag in the message
-    (``argument --body-radius: must lie in [0, 100], got -1``); its default is the option's
-    (or ``defaults[name]``), shown in the help.
-    """
-    import argparse
-
-    for name in names:
-        option = OPTIONS[name]
-        default = (defaults or {}).get(name, option.default)
-
-        def parse(text, _option=option):
-            try:
-                return _option.parse(text)
-            except (ValueError, TypeError) as err:
-                raise argparse.ArgumentTypeError(str(err)) from None
-
-        parse.__name__ = option.name  # argparse's "invalid <name> value" (unused: ArgumentTypeError wins)
-        text = option.help
-        if default is not None and "default" not in text:
-            text += f" (default {default if isinstance(default, str) else shown(default)})"
-        if isinstance(option.values, tuple):
-            parser.add_argument(option.flag, choices=option.values, default=default, help=text)
-        else:
-            parser.add_argument(option.flag, type=parse, default=default, metavar=option.metavar, help=text)
 
 
 def markdown_table() -> str:
