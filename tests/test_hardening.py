@@ -567,29 +567,28 @@ print("finished before the interrupt", file=sys.stderr)
 """
 
 
+LONG_CALLS = {  # one compiled call of tens of seconds: (setup, call)
+    # a 3000 x 3000 grid: the battery's home tree (the kernel compiled first, on a 3 x 3 grid)
+    "home tree of a huge map": ("import numpy as np\nfrom lawnsim.planning import distance_tree\n"
+                                "free = np.ones((3000, 3000), dtype=bool)\ndistance_tree(free[:3, :3], (0, 0))",
+                                "distance_tree(free, (0, 0))"),
+    "union of 20000 obstacles": ("import numpy as np, shapely\nfrom lawnsim.vector_map import _union\n"
+                                 "rng = np.random.default_rng(1)\n"
+                                 "shapes = list(shapely.buffer(shapely.points(rng.uniform(0, 1000, (20000, 2))), 3.0))",
+                                 "_union(shapes)"),
+}
+
+
 @pytest.mark.slow
-def test_ctrl_c_stops_the_home_tree_of_a_huge_map_within_a_second():
-    """A 3000 x 3000 grid: the battery's home tree takes tens of seconds of one numba call."""
+@pytest.mark.parametrize("name", LONG_CALLS)
+def test_ctrl_c_stops_a_long_compiled_call_within_a_second(name):
     import numpy as np
 
     from lawnsim.planning import distance_tree
 
     distance_tree(np.ones((3, 3), dtype=bool), (0, 0))  # compiled into the disk cache
-    code = CATCH.format(setup="import numpy as np\nfrom lawnsim.planning import distance_tree\n"
-                              "free = np.ones((3000, 3000), dtype=bool)\ndistance_tree(free[:3, :3], (0, 0))",
-                        call="distance_tree(free, (0, 0))")
-    status, waited, err = _interrupt_when_ready(code, after_s=1.0)
-    assert status == 130, err
-    assert waited < 1.0, f"{waited:.2f} s"
-
-
-@pytest.mark.slow
-def test_ctrl_c_stops_the_union_of_20000_obstacles_within_a_second():
-    code = CATCH.format(setup="import numpy as np, shapely\nfrom lawnsim.vector_map import _union\n"
-                              "rng = np.random.default_rng(1)\n"
-                              "shapes = list(shapely.buffer(shapely.points(rng.uniform(0, 1000, (20000, 2))), 3.0))",
-                        call="_union(shapes)")
-    status, waited, err = _interrupt_when_ready(code, after_s=1.0)
+    setup, call = LONG_CALLS[name]
+    status, waited, err = _interrupt_when_ready(CATCH.format(setup=setup, call=call), after_s=1.0)
     assert status == 130, err
     assert waited < 1.0, f"{waited:.2f} s"
 
