@@ -106,9 +106,10 @@ def candidate_heading(behaviour, base_ux, base_uy):
 
 
 @kernel
-def greedy_heading(ground, motion, machine, plan, behaviour, tally, state, step):
+def greedy_heading(ground, motion, machine, plan, behaviour, cuts, state, step):
     """The ``greedy`` bounce: of ``plan.greedy_candidates`` free random headings, the one whose
-    ray to the wall crosses the most lawn pixels not cut yet; ties go to the first.
+    ray to the wall crosses the most lawn pixels not cut yet (in ``cuts``, the tally's
+    :data:`lawnsim._kernels.cutting.Cuts`); ties go to the first.
 
     The candidates are drawn from the bounce rule (:func:`candidate_heading`; uniform headings for
     today's mower). ``step`` [cells] is the step about to be taken (0 for
@@ -131,7 +132,7 @@ def greedy_heading(ground, motion, machine, plan, behaviour, tally, state, step)
         found += 1
         length, _ = ray_to_wall(ground.free, x, y, ux, uy, math.inf)
         run = Segment(x, y, x + length * ux, y + length * uy, 0.0, 0.0)
-        score = cut_path_pixels(ground.lawn, machine.n, cuts_of(tally), run, 1.0, np.bool_(True))
+        score = cut_path_pixels(ground.lawn, machine.n, cuts, run, 1.0, np.bool_(True))
         if score > best:
             best = score
             best_ux = ux
@@ -149,7 +150,7 @@ def new_heading(ground, motion, machine, plan, behaviour, tally, state, drive, s
     exact motion.
     """
     if plan.code == GREEDY:
-        found, ux, uy = greedy_heading(ground, motion, machine, plan, behaviour, tally, state, step)
+        found, ux, uy = greedy_heading(ground, motion, machine, plan, behaviour, cuts_of(tally), state, step)
         return found, State(state.x, state.y, ux, uy, state.clock), drive
     if behaviour.bounce == UNIFORM:
         return uniform_heading(ground, motion, state, drive, step)

@@ -35,16 +35,15 @@ def _home_cell(ground, x, y):
 
 
 @kernel
-def plan_home(ground, tally, x, y):
-    """Write the path from ``(x, y)`` to the station into ``tally.path`` (waypoints after the start).
+def plan_home(ground, path, x, y):
+    """Write the path from ``(x, y)`` to the station into ``path`` (``Tally.path``: waypoints after the start).
 
-    Returns the number of waypoints, or -1 if there is no path. ``tally.path`` must
+    Returns the number of waypoints, or -1 if there is no path. ``path`` must
     have :func:`path_buffer_size` rows: the chain of cell centres is kept at its back
     as scratch while the straightened path is written at its front.
     """
     free = ground.free
     tree = ground.home
-    path = tally.path
     last = path.shape[0] - 1
     i, j = _home_cell(ground, x, y)
     if i < 0:
@@ -90,11 +89,10 @@ def path_buffer_size(rows: int, cols: int) -> int:
 
 
 @kernel
-def way_back(ground, tally, x_resume, y_resume):
-    """Write the path from the station back to ``resume`` into ``tally.path`` (the way home from
-    it, reversed); returns the number of waypoints."""
-    path = tally.path
-    n_path = plan_home(ground, tally, x_resume, y_resume)
+def way_back(ground, path, x_resume, y_resume):
+    """Write the path from the station back to ``resume`` into ``path`` (``Tally.path``: the way
+    home from it, reversed); returns the number of waypoints."""
+    n_path = plan_home(ground, path, x_resume, y_resume)
     if n_path <= 0:
         path[0, 0] = x_resume
         path[0, 1] = y_resume

@@ -9,7 +9,9 @@ a session (the start, then each departure from the station) may open with the ed
 (``EDGE``, a route along the lawn's boundary, :data:`Plan.edge`; then MOW, or BACK for a
 route strategy with a battery); under a mowing timer (:mod:`lawnsim._kernels.schedule`)
 the mower is ``PARKED`` at the station between the daily windows (``MOW -> HOME -> CHARGE
--> PARKED -> MOW`` when a window closes); and each pass of the loop asks the motion for one
+-> PARKED -> MOW`` when a window closes: it stops mowing or its edge pass, drives home cutting on
+the way, charges what it used and parks until the next window opens; a route strategy's drive
+back finishes its leg first); and each pass of the loop asks the motion for one
 move of the current phase:
 
 - stepped motion (``docs/model.md``, "Motion"): a move is one step of ``v*dt``, so the
@@ -51,7 +53,10 @@ from .threads import each_run
 
 EPS = 1e-9  # [clock units] slack of the clock comparisons (exact motion's rounding); steps are integers
 POLL_EVERY = 4096  # moves between two looks at Tally.stop (and two writes of Tally.progress)
-CLOCK_SLACK = 1e-12  # relative slack of a timed run's clock comparisons (about 4500 ulps)
+# relative slack of a timed run's clock comparisons (about 4500 ulps): a timer's runs last weeks, so
+# their clock compares with a slack relative to the run's length, above its rounding (one ulp of
+# 2.4e6 s, four weeks, is 4.7e-10 s; of 1.8e7 s, 30 weeks, 3.7e-9 s > EPS)
+CLOCK_SLACK = 1e-12
 
 Checks = namedtuple("Checks", ["checkpoint_s", "level_pixels"])
 """What a batch run reports: coverage counts at the times ``checkpoint_s`` [s] (sorted), and the
@@ -277,7 +282,7 @@ def _route_exact(ground, motion, machine, plan, tally, state, drive, t_end):
     return state, with_route_index(drive, index)
 
 
-@kernel
+@hot
 def stand_still(motion, tally, state, span):
     """Exact motion: stand still for ``span`` [s] (turning on the spot); a trace vertex at its end."""
     state = State(state.x, state.y, state.ux, state.uy, state.clock + span)
@@ -430,7 +435,7 @@ def after_edge(ground, motion, plan, tally, state, drive, battery, resume):
     left it yet, and otherwise MOWs on along it. Any other strategy MOWs on from where the pass
     ended, in a random direction, as when it leaves the station."""
     if plan.code == ROUTE and battery and (resume[0] != ground.x0 or resume[1] != ground.y0):
-        n_path = way_back(ground, tally, resume[0], resume[1])
+        n_path = way_back(ground, tally.path, resume[0], resume[1])
         record_event(tally, seconds(motion, state.clock), BACK)
         return BACK, n_path, state, drive
     if plan.code != ROUTE:
@@ -442,10 +447,10 @@ def after_edge(ground, motion, plan, tally, state, drive, battery, resume):
 
 
 @kernel
-def remote_start(ground, plan, tally):
+def remote_start(ground, plan, path):
     """Where a session that leaves the station to mow starts (``docs/model.md``, "Remote start
     points"): 0 to mow from the station, else the waypoints of the way from the station to the
-    remote start point drawn (written into ``tally.path``; the phase is then BACK). With no remote
+    remote start point drawn (written into ``path``, ``Tally.path``; the phase is then BACK). With no remote
     start points (``plan.remote`` empty) nothing is drawn."""
     k = plan.remote.shape[0]
     if k == 0:
@@ -453,7 +458,7 @@ def remote_start(ground, plan, tally):
     u = np.random.random()
     for i in range(k):
         if u < plan.remote[i, 2]:
-            return np.int64(way_back(ground, tally, plan.remote[i, 0], plan.remote[i, 1]))
+            return np.int64(way_back(ground, path, plan.remote[i, 0], plan.remote[i, 1]))
     return np.int64(0)
 
 
@@ -481,7 +486,7 @@ def _start(ground, motion, machine, plan, behaviour, tally, schedule):
         phase = PARKED
         opens = next_opening(schedule, 0.0)
     elif phase == MOW and plan.code != ROUTE:
-        n_path = remote_start(ground, plan, tally)
+        n_path = remote_start(ground, plan, tally.path)
         if n_path > 0:
             phase = BACK
     record_event(tally, 0.0, phase)
@@ -501,17 +506,79 @@ def _leave(ground, motion, plan, tally, mover, session, resume):
         record_event(tally, t, EDGE)
         return EDGE, np.int64(0), mover
     if plan.code == ROUTE:
-        n_path = way_back(ground, tally, resume[0], resume[1])
+        n_path = way_back(ground, tally.path, resume[0], resume[1])
         record_event(tally, t, BACK)
         return BACK, n_path, mover
     ux, uy = random_direction()
     state = State(state.x, state.y, ux, uy, state.clock)
     drive = leaving_station(drive, plan)
     wander = with_wait(wander, 0.0)  # a turn cut short by the battery is not finished later
-    n_path = remote_start(ground, plan, tally)  # > 0: first to a remote start point, then MOW
+    n_path = remote_start(ground, plan, tally.path)  # > 0: first to a remote start point, then MOW
     phase = BACK if n_path > 0 else MOW
     record_event(tally, t, phase)
     return phase, n_path, Mover(state, drive, wander)
+
+
+# -- the walk's changes of phase --------------------------------------------------------------
+
+
+@hot
+def _poll(motion, tally, state, moves):
+    """Every :data:`POLL_EVERY` moves, the clock into ``tally.progress`` and a look at ``tally.stop``:
+    ``INTERRUPTED`` when it is set, ``TOO_MANY_MOVES`` when an exact run has made ``motion.max_moves``
+    moves, else ``OK``."""
+    if moves % POLL_EVERY == 0:
+        tally.progress[0] = np.int64(state.clock)  # for a progress bar: how far the clock has got
+        if tally.stop[0] != 0:
+            return INTERRUPTED
+    if motion.exact and moves > motion.max_moves:
+        return TOO_MANY_MOVES
+    return OK
+
+
+@hot
+def _home_to_park(ground, machine, schedule, tally, state, phase, used, resume):
+    """The mowing window has closed while the mower cuts: it drives home to park (parks where it is
+    when there is no way home) and charges what it used first. Returns ``(phase, n_path, opens,
+    charge_due, resume)``: the way home in ``tally.path[:n_path]``, the next window's opening, the
+    charge due, and where a route resumes (an edge pass cut short is not resumed)."""
+    charge_due = machine.charge * min(1.0, used / machine.run) if machine.run > 0.0 else 0.0
+    if phase == MOW:
+        resume = (state.x, state.y)
+    n_path = plan_home(ground, tally.path, state.x, state.y)
+    phase = HOME if n_path > 0 else PARKED
+    opens = next_opening(schedule, state.clock)
+    record_event(tally, state.clock, phase)
+    return phase, n_path, opens, charge_due, resume
+
+
+@hot
+def _home_to_charge(ground, motion, tally, state, phase, n_path, resume):
+    """The battery is empty: the mower drives home to charge (it cuts on where there is no way
+    home). Returns ``(phase, n_path, resume)``, as :func:`_home_to_park`."""
+    way = plan_home(ground, tally.path, state.x, state.y)
+    if way == 0:
+        return phase, way, resume
+    if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
+        resume = (state.x, state.y)
+    record_event(tally, seconds(motion, state.clock), HOME)
+    return HOME, way, resume
+
+
+@hot
+def _finish(motion, tally, state, status):
+    """The walk's last position and clock into ``tally``; its status (``TRACE_FULL`` or
+    ``EVENTS_FULL`` when a kept trace or event list did not fit)."""
+    tally.final[0] = state.x
+    tally.final[1] = state.y
+    tally.progress[0] = np.int64(state.clock)
+    if status != OK:
+        return status
+    if motion.exact and tally.trace.shape[0] > 0 and tally.counter[N_TRACE] > tally.trace.shape[0]:
+        return TRACE_FULL
+    if tally.events.shape[0] > 0 and tally.counter[N_EVENTS] > tally.events.shape[0]:
+        return EVENTS_FULL
+    return OK
 
 
 # -- the walk -----------------------------------------------------------------------------------
@@ -531,11 +598,8 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     seed : int
         Seed of numba's MT19937 for this run.
     schedule : Schedule
-        The mowing timer (exact motion only; ``NO_SCHEDULE``: mow all the time). Outside its
-        windows the mower is ``PARKED`` at the station: when a window closes it stops
-        mowing (or its edge pass), drives home (cutting on the way), charges what it used and
-        parks until the next window opens; a route strategy's drive back finishes its leg
-        first. Each departure from the station, after charging or parking, opens a session.
+        The mowing timer (exact motion only; ``NO_SCHEDULE``: mow all the time): ``PARKED`` outside
+        its windows. Each departure from the station, after charging or parking, opens a session.
 
     Returns
     -------
@@ -544,17 +608,11 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
         when a kept trace or event list did not fit (their counts are in ``tally.counter``:
         run again with larger buffers); ``INTERRUPTED`` when ``tally.stop`` was set;
         ``TOO_MANY_MOVES`` when an exact run made ``motion.max_moves`` moves.
-
-    Notes
-    -----
-    Jit-compiled with numba (``cache=True, nogil=True``, no reference counting).
     """
     np.random.seed(seed)
     end = motion.duration if motion.exact else float(motion.steps)
     scheduled = schedule.on
-    # a timer's runs last weeks: their clock compares with a slack relative to the run's length, above its
-    # rounding (one ulp of 2.4e6 s, four weeks, is 4.7e-10 s; of 1.8e7 s, 30 weeks, 3.7e-9 s > EPS)
-    slack = EPS + CLOCK_SLACK * end if scheduled else EPS
+    slack = EPS + CLOCK_SLACK * end if scheduled else EPS  # a timer's run lasts weeks: CLOCK_SLACK
     state, drive, wander, phase, closes, opens, n_path = _start(ground, motion, machine, plan, behaviour, tally,
                                                                 schedule)
     session = 0
@@ -569,25 +627,15 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     status = OK
     while end - state.clock > slack:
         moves += 1
-        if moves % POLL_EVERY == 0:
-            tally.progress[0] = np.int64(state.clock)  # for a progress bar: how far the clock has got
-            if tally.stop[0] != 0:
-                status = INTERRUPTED
-                break
-        if motion.exact and moves > motion.max_moves:
-            status = TOO_MANY_MOVES
+        status = _poll(motion, tally, state, moves)
+        if status != OK:
             break
         cutting = phase == MOW or phase == EDGE  # on the battery
         if cutting and scheduled and closes - state.clock <= slack:  # the window has closed: home, to park
-            charge_due = machine.charge * min(1.0, used / machine.run) if battery else 0.0
+            phase, n_path, opens, charge_due, resume = _home_to_park(ground, machine, schedule, tally, state, phase,
+                                                                     used, resume)
             used = 0.0
-            if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
-                resume = (state.x, state.y)
-            n_path = plan_home(ground, tally, state.x, state.y)
             target = np.int64(0)
-            phase = HOME if n_path > 0 else PARKED  # (no way home: parks where it is)
-            opens = next_opening(schedule, state.clock)
-            record_event(tally, state.clock, phase)
         elif cutting:
             t_end = end if not battery else min(end, state.clock + machine.run - used)
             if scheduled:
@@ -601,16 +649,11 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
             else:
                 state, edge_index = edge_move(ground, motion, machine, plan, tally, state, edge_index, t_end)
             used += state.clock - before
-            if battery and used >= machine.run - slack and end - state.clock > slack:
+            if battery and used >= machine.run - slack and end - state.clock > slack:  # empty: home
                 used = 0.0
                 charge_due = machine.charge
-                n_path = plan_home(ground, tally, state.x, state.y)
-                if n_path > 0:
-                    if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
-                        resume = (state.x, state.y)
-                    phase = HOME
-                    target = np.int64(0)
-                    record_event(tally, seconds(motion, state.clock), HOME)
+                phase, n_path, resume = _home_to_charge(ground, motion, tally, state, phase, n_path, resume)
+                target = np.int64(0)
             elif phase == EDGE and edge_index >= plan.edge.shape[0] and end - state.clock > slack:  # the pass is done
                 phase, n_path, state, drive = after_edge(ground, motion, plan, tally, state, drive, battery, resume)
                 target = np.int64(0)
@@ -639,16 +682,7 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
             state, drive, wander = mover
             edge_index = np.int64(1)
             target = np.int64(0)
-    tally.final[0] = state.x
-    tally.final[1] = state.y
-    tally.progress[0] = np.int64(state.clock)
-    if status != OK:
-        return status
-    if motion.exact and tally.trace.shape[0] > 0 and tally.counter[N_TRACE] > tally.trace.shape[0]:
-        return TRACE_FULL
-    if tally.events.shape[0] > 0 and tally.counter[N_EVENTS] > tally.events.shape[0]:
-        return EVENTS_FULL
-    return OK
+    return _finish(motion, tally, state, status)
 
 
 # -- batches ------------------------------------------------------------------------------------
