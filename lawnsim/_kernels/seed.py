@@ -25,11 +25,12 @@ from collections import namedtuple
 import numpy as np
 from numba import njit, prange
 
-from . import entry, kernel
+from . import entry, hot, kernel
 from .records import INTERRUPTED, OK, TRAPPED, SeedTally
 
 TWO_PI = 2.0 * math.pi
 POLL_EVERY = 1 << 20  # steps between two looks at the interrupt flag
+ALL_REACHED = np.iinfo(np.int64).max  # the pixel count of the next level once every level is reached
 
 SeedRecord = namedtuple("SeedRecord", ["trace", "first_cut", "visits"])
 """What a single run of the seed model records: ``trace`` float64 (K+1, 2) [cells], ``first_cut``
@@ -58,6 +59,60 @@ def _record_step(record, i, x, y, px, py, new):
     record.visits[py, px] += 1
 
 
+@hot
+def _is_free(free, rows, cols, x, y):
+    """Whether the point ``(x, y)`` [cells] is on the map and in a free cell."""
+    return x >= 0.0 and y >= 0.0 and x < cols and y < rows and free[int(y), int(x)]
+
+
+@hot
+def _pixel(x, n):
+    """The pixel of a coordinate ``x >= 0`` [cells] along its axis, ``n`` pixels a cell.
+
+    ``floor(x*n)`` (truncation, as ``x >= 0``) can round up onto the cell's edge when ``x`` is a
+    hair below it: clamped into the cell that holds the point, as exact arithmetic gives.
+    """
+    return min(int(x * n), int(x) * n + n - 1)
+
+
+@hot
+def _heading(step):
+    """A new heading ``2*pi*u`` (one draw ``u`` of the generator): the step ``(dx, dy)`` [cells]."""
+    a = TWO_PI * np.random.random()
+    return step * math.cos(a), step * math.sin(a)
+
+
+@hot
+def _bounce(free, rows, cols, x, y, step, max_redraws):
+    """New headings from ``(x, y)`` until a step is free, at most ``max_redraws``: ``(True, dx, dy)``
+    of the first free one, ``(False, 0.0, 0.0)`` if every one was blocked (the mower is trapped)."""
+    for _ in range(max_redraws):
+        dx, dy = _heading(step)
+        if _is_free(free, rows, cols, x + dx, y + dy):
+            return True, dx, dy
+    return False, 0.0, 0.0
+
+
+@hot
+def _reach_levels(tally, level, cut, i):
+    """Step ``i`` into ``tally.step_at_level`` for every level from ``level`` on that ``cut`` pixels
+    reach: the next level not reached, and its pixel count (:data:`ALL_REACHED` if none is left)."""
+    level_pixels = tally.level_pixels
+    n_levels = level_pixels.shape[0]
+    while level < n_levels and level_pixels[level] <= cut:
+        tally.step_at_level[level] = i
+        level += 1
+    return level, (level_pixels[level] if level < n_levels else ALL_REACHED)
+
+
+@hot
+def _end(tally, x, y, status):
+    """The run's last position into ``tally.final``; returns ``status``."""
+    tally.final[0] = x
+    tally.final[1] = y
+    return status
+
+
 @entry
 def seed_walk(ground, motion, machine, tally, seed, record):
     """The seed model for ``motion.steps`` steps of ``motion.v * motion.dt`` from the start.
@@ -84,93 +139,61 @@ def seed_walk(ground, motion, machine, tally, seed, record):
 
     Notes
     -----
-    Jit-compiled with numba (``cache=True, nogil=True``, no reference counting).
+    Jit-compiled with numba (``cache=True, nogil=True``, no reference counting). The
+    helpers of the step (``@hot``) are inlined into it by numba: a batch's loop makes no calls.
     """
     np.random.seed(seed)
     free = ground.free
     rows, cols = free.shape
     n = machine.n
     step = motion.v * motion.dt
-    n_steps = motion.steps
-    max_redraws = motion.max_redraws
     cut_map = tally.cut_map
-    level_pixels = tally.level_pixels
-    n_levels = level_pixels.shape[0]
-    never = np.iinfo(np.int64).max
-    for k in range(n_levels):
+    for k in range(tally.step_at_level.shape[0]):
         tally.step_at_level[k] = -1
 
     x = ground.x0
     y = ground.y0
-    i_cell = int(x)
-    j_cell = int(y)
-    px = min(int(x * n), i_cell * n + n - 1)
-    py = min(int(y * n), j_cell * n + n - 1)
+    px = _pixel(x, n)
+    py = _pixel(y, n)
     cut_map[py, px] = True
     if record is not None:
         _record_step(record, np.int64(0), x, y, px, py, np.int64(1))
     cut = 1
-    level = 0
-    while level < n_levels and level_pixels[level] <= cut:
-        tally.step_at_level[level] = 0
-        level += 1
-    next_level = level_pixels[level] if level < n_levels else never
+    level, next_level = _reach_levels(tally, 0, cut, 0)
 
-    a = TWO_PI * np.random.random()
-    dx = step * math.cos(a)
-    dy = step * math.sin(a)
+    dx, dy = _heading(step)
     i = 0
     n_checkpoints = tally.checkpoint_steps.shape[0]
     for checkpoint in range(n_checkpoints + 1):
-        segment_end = tally.checkpoint_steps[checkpoint] if checkpoint < n_checkpoints else n_steps
+        segment_end = tally.checkpoint_steps[checkpoint] if checkpoint < n_checkpoints else motion.steps
         while i < segment_end:
             if tally.stop[0] != 0:
-                tally.final[0] = x
-                tally.final[1] = y
-                return INTERRUPTED
+                return _end(tally, x, y, INTERRUPTED)
             chunk_end = min(segment_end, i + POLL_EVERY)
             while i < chunk_end:
                 i += 1
                 cx = x + dx
                 cy = y + dy
-                if not (cx >= 0.0 and cy >= 0.0 and cx < cols and cy < rows and free[int(cy), int(cx)]):
-                    redraws = 0
-                    while True:  # the bounce: new headings from (x, y) until a step is free
-                        if redraws == max_redraws:
-                            tally.final[0] = x
-                            tally.final[1] = y
-                            return TRAPPED
-                        redraws += 1
-                        a = TWO_PI * np.random.random()
-                        dx = step * math.cos(a)
-                        dy = step * math.sin(a)
-                        cx = x + dx
-                        cy = y + dy
-                        if cx >= 0.0 and cy >= 0.0 and cx < cols and cy < rows and free[int(cy), int(cx)]:
-                            break
+                if not _is_free(free, rows, cols, cx, cy):
+                    moved, dx, dy = _bounce(free, rows, cols, x, y, step, motion.max_redraws)
+                    if not moved:
+                        return _end(tally, x, y, TRAPPED)
+                    cx = x + dx
+                    cy = y + dy
                 x = cx
                 y = cy
-                i_cell = int(x)  # x >= 0, so truncation is floor
-                j_cell = int(y)
-                # floor(x*n) can round up onto the cell's edge when x is a hair below it:
-                # clamp into the cell that holds the point, as exact arithmetic gives.
-                px = min(int(x * n), i_cell * n + n - 1)
-                py = min(int(y * n), j_cell * n + n - 1)
-                new = 1 - cut_map[py, px]
+                px = _pixel(x, n)
+                py = _pixel(y, n)
+                new = 1 - cut_map[py, px]  # the pixel is marked without a branch
                 cut_map[py, px] = True
                 cut += new
                 if record is not None:
                     _record_step(record, i, x, y, px, py, new)
                 if cut >= next_level:
-                    while level < n_levels and level_pixels[level] <= cut:
-                        tally.step_at_level[level] = i
-                        level += 1
-                    next_level = level_pixels[level] if level < n_levels else never
+                    level, next_level = _reach_levels(tally, level, cut, i)
         if checkpoint < n_checkpoints:
             tally.cut_at_checkpoint[checkpoint] = cut
-    tally.final[0] = x
-    tally.final[1] = y
-    return OK
+    return _end(tally, x, y, OK)
 
 
 @njit(cache=True, nogil=True, parallel=True)
