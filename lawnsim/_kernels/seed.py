@@ -82,10 +82,14 @@ def _heading(step):
     return step * math.cos(a), step * math.sin(a)
 
 
-@hot
+@kernel
 def _bounce(free, rows, cols, x, y, step, max_redraws):
     """New headings from ``(x, y)`` until a step is free, at most ``max_redraws``: ``(True, dx, dy)``
-    of the first free one, ``(False, 0.0, 0.0)`` if every one was blocked (the mower is trapped)."""
+    of the first free one, ``(False, 0.0, 0.0)`` if every one was blocked (the mower is trapped).
+
+    A call, not inlined (:data:`hot`): inlined, the batch ran 6-8 % slower loaded from numba's cache
+    (0.55 against 0.52 s CPU for 1000 runs of 2 h, ``benchmarks/bench_kernels.py`` (e)); the call is
+    made only when a step is blocked."""
     for _ in range(max_redraws):
         dx, dy = _heading(step)
         if _is_free(free, rows, cols, x + dx, y + dy):
@@ -140,7 +144,8 @@ def seed_walk(ground, motion, machine, tally, seed, record):
     Notes
     -----
     Jit-compiled with numba (``cache=True, nogil=True``, no reference counting). The
-    helpers of the step (``@hot``) are inlined into it by numba: a batch's loop makes no calls.
+    helpers of the step (``@hot``) are inlined into it by numba; a batch's loop calls only
+    :func:`_bounce`, when a step is blocked.
     """
     np.random.seed(seed)
     free = ground.free
