@@ -11,6 +11,8 @@ when coverage levels are first reached, all in one pass.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 import numbers
 from dataclasses import dataclass
@@ -37,99 +39,6 @@ __all__ = ["DEFAULT_LEVELS", "Batch", "compare_strategies", "level_column", "phy
 
 DEFAULT_LEVELS = (0.5, 0.9, 0.95, 0.99)
 PROGRESS_DELAY_S = 2.0  # a progress bar appears only for batches that take longer than this
-
-
-@takes_driving_options
-def run_many(
-    ground: GroundMap,
-    duration_s: float,
-    *,
-    runs: int,
-    dt: float = DEFAULT_DT,
-    n: int | None = None,
-    seed: int | None = None,
-    checkpoints_s=None,
-    levels=DEFAULT_LEVELS,
-    v: float = MOWER_SPEED,
-    strategy: str = "random",
-    cutting_model: str = "point",
-    cutting_width: float | None = None,
-    battery: Battery | bool | None = None,
-    body_radius: float = 0.0,
-    edge_every: int = 0,
-    progress: bool = True,
-    max_redraws: int = MAX_REDRAWS,
-    seeds=None,
-    driving=None,
-) -> pd.DataFrame:
-    """Simulate ``runs`` independent runs in parallel and tabulate their coverage.
-
-    Parameters
-    ----------
-    ground : GroundMap
-        The map.
-    duration_s : float
-        Simulated time of every run [s].
-    runs : int
-        Number of runs, >= 1.
-    dt, n, v : float or None, int or None, float
-        Time step [s] (``None``: exact motion), pixels per metre (``None``: the map's
-        default, 5 for 1 m squares), speed [m/s], as in :func:`lawnsim.simulate`.
-    strategy, cutting_model, cutting_width, battery, body_radius, edge_every
-        The movement strategy and the realistic mower's options, as in
-        :func:`lawnsim.simulate`.
-    seed : int or None
-        Master seed; run ``i`` gets ``run_seeds(seed, runs)[1][i]``. ``None`` draws
-        a master seed (see ``DataFrame.attrs["master_seed"]``).
-    checkpoints_s : sequence of float, optional
-        Times [s] at which to report coverage, each in ``[0, duration_s]``; by
-        default only ``duration_s``. A time maps to step ``round(t/dt)``.
-    levels : sequence of float
-        Coverage levels in ``[0, 1]`` whose first-reaching time is reported.
-    progress : bool
-        Show the progress when the batch takes more than a couple of seconds: a tqdm
-        bar on a terminal (its notebook form inside Jupyter), a line every 10 s on a
-        stderr that is not a terminal (:mod:`lawnsim.progress`).
-    max_redraws : int
-        As in :func:`lawnsim.simulate`.
-    seeds : sequence of int, optional
-        Explicit run seeds, each in ``[0, 2**32)``, one per run (``len(seeds)``
-        must equal ``runs``; ``seed`` must then be ``None``). Run ``i`` gets
-        ``seeds[i]``: a slice ``run_seeds(m, R)[1][lo:hi]`` reproduces runs
-        ``lo..hi-1`` of the batch with master seed ``m`` exactly, which is how
-        :mod:`lawnsim.sweep` splits a batch into tasks. ``attrs["master_seed"]``
-        is then ``None``.
-    bounce, bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip, turn_speed, driving
-        The driving options (or ``driving``, a checked Driving), as in :func:`lawnsim.simulate`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per (run, checkpoint), sorted by ``run`` then ``time_s``, with columns ``map, strategy,
-        cutting_model, cutting_width, battery_run_min, battery_charge_min``, the columns of the options not at
-        their default (:data:`lawnsim.options.OPTION_COLUMNS`, in its order: the driving options'
-        (:meth:`lawnsim.driving.Driving.columns`), then ``body_radius`` [m] and ``edge_every``), ``motion, dt,
-        n, v, duration_s, run, seed, time_s, coverage, cut_pixels`` (``NaN`` where an option does not apply)
-        and one ``time_to_<level>_s`` column per level (the first time [s] at which that run's coverage
-        reached the level, ``inf`` if not within ``duration_s``; the same on every row of a run). ``attrs``
-        holds ``master_seed``, ``lawn_pixels`` and ``threads``.
-
-    Raises
-    ------
-    TrappedError
-        If a run's robot is trapped; the message names the run's seed.
-
-    Notes
-    -----
-    Memory is ``O(runs * (checkpoints + levels))`` plus one coverage map per
-    thread at a time: no trace is ever allocated.
-    """
-    return run_batch(
-        ground, duration_s, runs=runs, dt=dt, n=n, seed=seed, checkpoints_s=checkpoints_s, levels=levels, v=v,
-        strategy=strategy, cutting_model=cutting_model, cutting_width=cutting_width, battery=battery,
-        body_radius=body_radius, edge_every=edge_every, progress=progress, max_redraws=max_redraws, seeds=seeds,
-        driving=driving,
-    ).table()
 
 
 @dataclass(frozen=True)
@@ -205,7 +114,8 @@ def run_batch(
     """:func:`run_many`'s runs as arrays (a :class:`Batch`), without its table; the same keywords.
 
     For callers that want the numbers rather than a DataFrame (a sweep's tasks): ``run_many(...)``
-    is ``run_batch(...).table()``.
+    is ``run_batch(...).table()``. The keywords are declared here and documented in :func:`run_many`,
+    whose signature is this one's (``inspect.signature``, ``help()``).
     """
     params = check_parameters(ground, duration_s, dt, n, v)
     driving = as_driving(driving)
@@ -219,6 +129,102 @@ def run_batch(
     cut, reached, status, final = _run_batch(prepared, seeds, times, level_pixels, progress)
     _raise_for_status(prepared, status, final, seeds)
     return Batch(seeds, times, levels, cut, reached, prepared.lawn_pixels, master, _same_columns(prepared), _threads())
+
+
+def _takes_the_keywords_of(model, returns):
+    """Declare the decorated ``function(*args, **keywords)`` with the parameters of ``model``.
+
+    ``inspect.signature`` (``help()``, an IDE's runtime inspection) shows ``model``'s parameters,
+    their kinds and defaults, with the return annotation ``returns``, and a call that ``model``
+    would refuse (an unknown keyword, a missing argument) is refused before ``function`` runs, with
+    Python's message naming ``function``. So two public functions that take the same keywords
+    (:func:`run_many` is :func:`run_batch` tabulated) declare them once.
+    """
+    signature = inspect.signature(model).replace(return_annotation=returns)
+
+    def declare(function):
+        @functools.wraps(function)
+        def checked(*args, **keywords):
+            unknown = [key for key in keywords if key not in signature.parameters]
+            if unknown:  # Python's own order: an unknown keyword before a missing argument
+                raise TypeError(f"{function.__name__}() got an unexpected keyword argument {unknown[0]!r}")
+            try:
+                signature.bind(*args, **keywords)
+            except TypeError as error:
+                raise TypeError(f"{function.__name__}() {error}") from None
+            return function(*args, **keywords)
+
+        checked.__signature__ = signature
+        return checked
+
+    return declare
+
+
+@_takes_the_keywords_of(run_batch, returns="pd.DataFrame")
+def run_many(ground, duration_s, **keywords):
+    """Simulate ``runs`` independent runs in parallel and tabulate their coverage.
+
+    Parameters
+    ----------
+    ground : GroundMap
+        The map.
+    duration_s : float
+        Simulated time of every run [s].
+    runs : int
+        Number of runs, >= 1.
+    dt, n, v : float or None, int or None, float
+        Time step [s] (``None``: exact motion), pixels per metre (``None``: the map's
+        default, 5 for 1 m squares), speed [m/s], as in :func:`lawnsim.simulate`.
+    strategy, cutting_model, cutting_width, battery, body_radius, edge_every
+        The movement strategy and the realistic mower's options, as in
+        :func:`lawnsim.simulate`.
+    seed : int or None
+        Master seed; run ``i`` gets ``run_seeds(seed, runs)[1][i]``. ``None`` draws
+        a master seed (see ``DataFrame.attrs["master_seed"]``).
+    checkpoints_s : sequence of float, optional
+        Times [s] at which to report coverage, each in ``[0, duration_s]``; by
+        default only ``duration_s``. A time maps to step ``round(t/dt)``.
+    levels : sequence of float
+        Coverage levels in ``[0, 1]`` whose first-reaching time is reported.
+    progress : bool
+        Show the progress when the batch takes more than a couple of seconds: a tqdm
+        bar on a terminal (its notebook form inside Jupyter), a line every 10 s on a
+        stderr that is not a terminal (:mod:`lawnsim.progress`).
+    max_redraws : int
+        As in :func:`lawnsim.simulate`.
+    seeds : sequence of int, optional
+        Explicit run seeds, each in ``[0, 2**32)``, one per run (``len(seeds)``
+        must equal ``runs``; ``seed`` must then be ``None``). Run ``i`` gets
+        ``seeds[i]``: a slice ``run_seeds(m, R)[1][lo:hi]`` reproduces runs
+        ``lo..hi-1`` of the batch with master seed ``m`` exactly, which is how
+        :mod:`lawnsim.sweep` splits a batch into tasks. ``attrs["master_seed"]``
+        is then ``None``.
+    bounce, bounce_jitter, turn_range, turn_rate, curvature, heading_noise, slip, turn_speed, driving
+        The driving options (or ``driving``, a checked Driving), as in :func:`lawnsim.simulate`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per (run, checkpoint), sorted by ``run`` then ``time_s``, with columns ``map, strategy,
+        cutting_model, cutting_width, battery_run_min, battery_charge_min``, the columns of the options not at
+        their default (:data:`lawnsim.options.OPTION_COLUMNS`, in its order: the driving options'
+        (:meth:`lawnsim.driving.Driving.columns`), then ``body_radius`` [m] and ``edge_every``), ``motion, dt,
+        n, v, duration_s, run, seed, time_s, coverage, cut_pixels`` (``NaN`` where an option does not apply)
+        and one ``time_to_<level>_s`` column per level (the first time [s] at which that run's coverage
+        reached the level, ``inf`` if not within ``duration_s``; the same on every row of a run). ``attrs``
+        holds ``master_seed``, ``lawn_pixels`` and ``threads``.
+
+    Raises
+    ------
+    TrappedError
+        If a run's robot is trapped; the message names the run's seed.
+
+    Notes
+    -----
+    Memory is ``O(runs * (checkpoints + levels))`` plus one coverage map per
+    thread at a time: no trace is ever allocated.
+    """
+    return run_batch(ground, duration_s, **keywords).table()
 
 
 def _run_batch(prepared: PreparedRun, seeds: np.ndarray, times, level_pixels: np.ndarray, progress: bool):

@@ -149,6 +149,31 @@ def test_explicit_seeds_are_checked(simple, kwargs, message):
         run_many(simple, 60, progress=False, **kwargs)
 
 
+def test_run_many_and_run_batch_take_the_same_keywords_with_the_same_defaults(simple):
+    """run_many is declared from run_batch's signature: the same parameters (names, kinds, defaults,
+    annotations) in ``inspect.signature``, only the return differs, and a call run_batch would refuse is
+    refused by run_many under its own name."""
+    import inspect
+
+    from lawnsim.experiments import run_batch
+
+    many, batch = inspect.signature(run_many), inspect.signature(run_batch)
+    assert list(many.parameters.values()) == list(batch.parameters.values())
+    assert [(p.name, p.kind, p.default) for p in many.parameters.values()] == [
+        (p.name, p.kind, p.default) for p in batch.parameters.values()]
+    assert {"runs", "dt", "seed", "checkpoints_s", "levels", "max_redraws", "seeds", "bounce", "driving"} <= set(
+        many.parameters)
+    assert (many.return_annotation, batch.return_annotation) == ("pd.DataFrame", "Batch")
+    assert run_many.__name__ == "run_many" and run_many.__doc__.startswith("Simulate ``runs`` independent runs")
+    assert "Parameters\n    ----------" in run_many.__doc__
+    with pytest.raises(TypeError, match=r"^run_many\(\) missing a required argument: 'runs'$"):
+        run_many(simple, 60)
+    with pytest.raises(TypeError, match=r"^run_many\(\) got an unexpected keyword argument 'keep_trace'$"):
+        run_many(simple, 60, runs=2, keep_trace=False)
+    with pytest.raises(TypeError, match=r"^run_many\(\) got an unexpected keyword argument 'keep_trace'$"):
+        run_many(simple, 60, keep_trace=False)  # as Python: the unknown keyword before the missing runs
+
+
 @pytest.mark.parametrize("options", [{}, {"dt": None, "cutting_model": "disc", "battery": True}])
 def test_run_many_is_run_batch_tabulated_and_a_sweep_task_stores_its_arrays(small_house, options):
     """run_many's table is made from run_batch's arrays, and a sweep task takes those arrays directly: the
