@@ -2,11 +2,12 @@
 
 Usage::
 
-    python scripts/function_sizes.py [--top N] [--limit LINES] [--kernels-args ARGS]
+    python scripts/function_sizes.py [--top N] [--limit LINES] [--kernel-args ARGS]
 
 Reads every module of ``lawnsim/`` with :mod:`ast` (nothing is imported) and prints the ``N``
 longest functions (lines from the ``def`` to the end of its body, decorators and docstring
-included) and the ``N`` functions of ``lawnsim/_kernels`` with the most arguments. It exits 1
+included) and the ``N`` kernels (the functions of ``lawnsim/_kernels`` that numba compiles: their
+decorator is one of :data:`JIT_DECORATORS`) with the most arguments. It exits 1
 when a function is longer than ``--limit`` lines (100) or a kernel takes more than
 ``--kernel-args`` arguments (8), so it can be run as a check.
 """
@@ -22,10 +23,22 @@ PACKAGE = Path(__file__).resolve().parent.parent / "lawnsim"
 
 
 def functions(root: Path = PACKAGE):
-    """``(module path, qualified name, lines, arguments)`` of every function under ``root``."""
+    """``(module path, qualified name, lines, arguments)`` of every function under ``root`` (arguments
+    counted for a compiled kernel only, else 0)."""
     for path in sorted(root.rglob("*.py")):
         tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
         yield from _walk(tree, path.relative_to(root.parent), "")
+
+
+JIT_DECORATORS = {"kernel", "hot", "entry", "inner", "njit", "jit"}
+"""The decorators that make a function a compiled kernel (``lawnsim/_kernels/__init__.py``, numba's)."""
+
+
+def _decorator_name(node) -> str:
+    """``kernel`` of ``@kernel``, ``njit`` of ``@njit(cache=True)`` or ``@numba.njit``."""
+    if isinstance(node, ast.Call):
+        node = node.func
+    return node.attr if isinstance(node, ast.Attribute) else getattr(node, "id", "")
 
 
 def _walk(node, path, prefix):
@@ -35,7 +48,8 @@ def _walk(node, path, prefix):
             first = min([child.lineno] + [d.lineno for d in child.decorator_list])
             a = child.args
             count = len(a.posonlyargs) + len(a.args) + len(a.kwonlyargs) + bool(a.vararg) + bool(a.kwarg)
-            yield str(path), name, child.end_lineno - first + 1, count
+            jitted = any(_decorator_name(d) in JIT_DECORATORS for d in child.decorator_list)
+            yield str(path), name, child.end_lineno - first + 1, count if jitted else 0
             yield from _walk(child, path, name + ".")
         elif isinstance(child, ast.ClassDef):
             yield from _walk(child, path, prefix + child.name + ".")
