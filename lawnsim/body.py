@@ -184,7 +184,12 @@ def workspace(ground: GroundMap, n: int | None, body_radius: float = 0.0) -> Wor
         If the grid would have more than :data:`MAX_BODY_CELLS` cells (naming ``n``), or if the
         body fits nowhere on the start's lawn region.
     """
-    body_radius = check_body_radius(body_radius)
+    return checked_workspace(ground, n, check_body_radius(body_radius))
+
+
+def checked_workspace(ground: GroundMap, n: int | None, body_radius: float) -> Workspace:
+    """:func:`workspace` for a ``body_radius`` [m] checked already (a :class:`lawnsim.mower.Mower`'s),
+    so that preparing a run checks each option once (``docs/options.md``); the same cache."""
     if n is None and body_radius > 0.0:
         raise TypeError("a mower with a body needs n (pixels per metre) to build its grid")
     key = (id(ground), None if n is None else int(n), body_radius)

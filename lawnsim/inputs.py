@@ -22,7 +22,7 @@ import numpy as np
 from ._kernels.paths import path_buffer_size
 from ._kernels.records import Ground, Machine, Motion, Plan
 from .battery import no_home_tree
-from .body import Workspace, workspace
+from .body import Workspace, checked_workspace
 from .coverage import lawn_pixel_count, pixels_per_cell
 from .defaults import MAX_MOVES, MAX_PIXELS, MAX_STEPS, MAX_TRAVEL_CELLS
 from .defaults import default_pixels_per_metre  # noqa: F401  (where it was)
@@ -185,7 +185,7 @@ class PreparedRun:
 
     def __init__(self, ground: GroundMap, params: Parameters, mower: Mower, max_redraws: int, home: bool):
         self.ground, self.params, self.mower, self.max_redraws = ground, params, mower, max_redraws
-        self.space = workspace(ground, params.n, mower.body_radius)
+        self.space = checked_workspace(ground, params.n, mower.body_radius)
         self.home = bool(home)
         self.path_rows = path_buffer_size(*self.space.shape) if self.home else 0
 

@@ -317,3 +317,20 @@ def test_one_cli_call_validates_each_driving_option_once(capsys, maps_dir, monke
     assert json.loads(capsys.readouterr().out)["driving"]["heading_noise_rad_per_sqrt_m"] == 0.05
     assert {name: calls.count(name) for name in ("heading_noise", "turn_speed")} == {"heading_noise": 1, "turn_speed": 1}
     assert "bounce" not in calls  # its click type is a choice of the schema's names: checked there, once
+
+
+def test_one_cli_call_checks_body_radius_twice_at_most(capsys, maps_dir, monkeypatch):
+    """Issue 20 counted 8 validations of --body-radius in one `lawnsim simulate` call: now the click type's parse
+    and the public API's check (run_many, which the CLI calls with the value); preparing the run checks it no more."""
+    import lawnsim.mowers  # noqa: F401  (its presets are checked when it loads: not a call's)
+    from lawnsim.options import Option
+
+    calls = []
+    check, parse = Option.check, Option.parse
+    monkeypatch.setattr(Option, "check", lambda self, value, spelled=None: calls.append(self.name) or
+                        check(self, value, spelled))
+    monkeypatch.setattr(Option, "parse", lambda self, text: calls.append(self.name) or parse(self, text))
+    assert main(["simulate", str(maps_dir / "simple.csv"), "--minutes", "1", "--seed", "1", "--body-radius", "0.1",
+                 "--heading-noise", "0.05", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["body_radius"] == 0.1
+    assert calls.count("body_radius") == 2 and calls.count("heading_noise") == 1

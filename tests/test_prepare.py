@@ -22,7 +22,7 @@ def _counting(monkeypatch, module, name):
 
 
 def test_simulate_with_a_body_fetches_its_workspace_once(small_house, monkeypatch):
-    calls = _counting(monkeypatch, inputs, "workspace")
+    calls = _counting(monkeypatch, inputs, "checked_workspace")
     lawnsim.simulate(small_house, 600, dt=None, cutting_model="disc", battery=True, body_radius=0.1, edge_every=1,
                      bounce="reflect", seed=1)
     assert len(calls) == 1  # six lookups a call before: one per record, and the trace's metres
