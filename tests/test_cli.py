@@ -301,9 +301,9 @@ def test_the_cli_parses_a_schema_option_once(capsys, maps_dir, monkeypatch):
     assert len(calls) == len(set(calls)), calls  # each once
 
 
-def test_one_cli_call_validates_each_driving_option_once(capsys, maps_dir, monkeypatch):
-    """Counted as issue 20 counts it: every Option.check and Option.parse of an option in one call (the click
-    type's parse; before, the CLI's driving_settings and run_many's checked them again: 3 in all)."""
+def _option_checks(monkeypatch):
+    """The names of the options checked (Option.check) or parsed (Option.parse) from now on, one per call, as issue
+    20 counts them."""
     import lawnsim.mowers  # noqa: F401  (its two presets are checked when it loads, once a process: not a call's)
     from lawnsim.options import Option
 
@@ -312,6 +312,13 @@ def test_one_cli_call_validates_each_driving_option_once(capsys, maps_dir, monke
     monkeypatch.setattr(Option, "check", lambda self, value, spelled=None: calls.append(self.name) or
                         check(self, value, spelled))
     monkeypatch.setattr(Option, "parse", lambda self, text: calls.append(self.name) or parse(self, text))
+    return calls
+
+
+def test_one_cli_call_validates_each_driving_option_once(capsys, maps_dir, monkeypatch):
+    """Counted as issue 20 counts it: every Option.check and Option.parse of an option in one call (the click
+    type's parse; before, the CLI's driving_settings and run_many's checked them again: 3 in all)."""
+    calls = _option_checks(monkeypatch)
     assert main(["simulate", str(maps_dir / "simple.csv"), "--minutes", "1", "--seed", "1", "--heading-noise", "0.05",
                  "--bounce", "reflect", "--turn-speed", "90", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["driving"]["heading_noise_rad_per_sqrt_m"] == 0.05
@@ -322,14 +329,7 @@ def test_one_cli_call_validates_each_driving_option_once(capsys, maps_dir, monke
 def test_one_cli_call_checks_body_radius_twice_at_most(capsys, maps_dir, monkeypatch):
     """Issue 20 counted 8 validations of --body-radius in one `lawnsim simulate` call: now the click type's parse
     and the public API's check (run_many, which the CLI calls with the value); preparing the run checks it no more."""
-    import lawnsim.mowers  # noqa: F401  (its presets are checked when it loads: not a call's)
-    from lawnsim.options import Option
-
-    calls = []
-    check, parse = Option.check, Option.parse
-    monkeypatch.setattr(Option, "check", lambda self, value, spelled=None: calls.append(self.name) or
-                        check(self, value, spelled))
-    monkeypatch.setattr(Option, "parse", lambda self, text: calls.append(self.name) or parse(self, text))
+    calls = _option_checks(monkeypatch)
     assert main(["simulate", str(maps_dir / "simple.csv"), "--minutes", "1", "--seed", "1", "--body-radius", "0.1",
                  "--heading-noise", "0.05", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["body_radius"] == 0.1
