@@ -557,7 +557,7 @@ def _home_to_charge(ground, motion, tally, state, phase, n_path, resume):
     """The battery is empty: the mower drives home to charge (it cuts on where there is no way
     home). Returns ``(phase, n_path, resume)``, as :func:`_home_to_park`."""
     way = plan_home(ground, tally.path, state.x, state.y)
-    if way == 0:
+    if way <= 0:  # -1: no way home
         return phase, way, resume
     if phase == MOW:  # a route resumes here (an edge pass cut short is not resumed)
         resume = (state.x, state.y)
