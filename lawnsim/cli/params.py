@@ -166,6 +166,18 @@ class Names(_Type):
         return text
 
 
+def _registered_names(text, registry, what):
+    """The comma-separated names of ``text``, stripped, each a key of ``registry``; else ValueError
+    naming the first empty or unknown ``what`` (e.g. "strategy")."""
+    names = [name.strip() for name in text.split(",")]
+    if "" in names:
+        raise ValueError(f"an empty {what} name in {typed_text(text)}")
+    unknown = [name for name in names if name not in registry]
+    if unknown:
+        raise ValueError(f"unknown {what} {typed_text(unknown[0])}; choose from {', '.join(registry)}")
+    return names
+
+
 class StrategyList(_Type):
     """``"random,spiral"`` -> the strategies' names, each registered, without repeats."""
 
@@ -173,13 +185,7 @@ class StrategyList(_Type):
 
     def parse(self, text):
         from ..strategies import STRATEGIES
-        names = [name.strip() for name in text.split(",")]
-        if "" in names:
-            raise ValueError(f"an empty strategy name in {typed_text(text)}")
-        unknown = [name for name in names if name not in STRATEGIES]
-        if unknown:
-            raise ValueError(f"unknown strategy {typed_text(unknown[0])}; choose from {', '.join(STRATEGIES)}")
-        return list(dict.fromkeys(names))
+        return list(dict.fromkeys(_registered_names(text, STRATEGIES, "strategy")))
 
 
 class ClockTime(_Type):
@@ -212,12 +218,7 @@ class MowerList(_Type):
     def parse(self, text):
         from ..mowers import PRESETS
 
-        names = [name.strip() for name in text.split(",")]
-        if "" in names:
-            raise ValueError(f"an empty mower name in {typed_text(text)}")
-        unknown = [name for name in names if name not in PRESETS]
-        if unknown:
-            raise ValueError(f"unknown mower {typed_text(unknown[0])}; choose from {', '.join(PRESETS)}")
+        names = _registered_names(text, PRESETS, "mower")
         twice = [name for name in names if names.count(name) > 1]
         if twice:
             raise ValueError(f"{typed_text(twice[0])} given twice")
