@@ -35,7 +35,9 @@ growth
 weeks
     Multi-week grass-growth runs in parallel (on Python threads, as the walk's batch).
 
-Kernels that neither allocate nor return arrays are compiled with numba's NRT
+Every kernel is compiled by :class:`lawnsim._kernels.compiler.Pipeline` (:func:`jit`): numba's
+own pipeline, whose inliner copies a callee once instead of once per block (a cold compile about
+a quarter shorter). Kernels that neither allocate nor return arrays are compiled with numba's NRT
 (reference counting) switched off (:data:`kernel`): numba otherwise increments and
 decrements an atomic reference count of every array argument at every call, which
 measured about 6x the cost of the work itself in the walk's inner loop
@@ -47,12 +49,21 @@ inlining them made the stepped walks 1.2-5x faster (``benchmarks/bench_versions.
 
 from numba import njit
 
-kernel = njit(cache=True, _nrt=False)
+from .compiler import Pipeline
+
+
+def jit(**options):
+    """``numba.njit(cache=True, **options)`` compiled by :class:`lawnsim._kernels.compiler.Pipeline`
+    (numba's own pipeline, its inliner copying each callee once): the decorator of every kernel."""
+    return njit(cache=True, pipeline_class=Pipeline, **options)
+
+
+kernel = jit(_nrt=False)
 """Decorator of a kernel that allocates nothing: ``njit(cache=True, _nrt=False)``."""
 
-hot = njit(cache=True, _nrt=False, inline="always")
+hot = jit(_nrt=False, inline="always")
 """Decorator of a small kernel called on every step: inlined into its caller by numba itself."""
 
-entry = njit(cache=True, nogil=True, _nrt=False)
+entry = jit(nogil=True, _nrt=False)
 """Decorator of a kernel the wrappers call directly: it also releases the GIL, so that the
 wrapper can run it in a worker thread and stay responsive to Ctrl-C."""

@@ -23,9 +23,9 @@ import math
 from collections import namedtuple
 
 import numpy as np
-from numba import njit, prange
+from numba import prange
 
-from . import entry, hot, kernel
+from . import entry, hot, jit, kernel
 from .records import INTERRUPTED, OK, TRAPPED, SeedTally
 
 TWO_PI = 2.0 * math.pi
@@ -201,7 +201,7 @@ def seed_walk(ground, motion, machine, tally, seed, record):
     return _end(tally, x, y, OK)
 
 
-@njit(cache=True, nogil=True, parallel=True)
+@jit(nogil=True, parallel=True)
 def seed_batch(ground, motion, machine, seeds, checks, results):
     """Independent runs of :func:`seed_walk`, in parallel over runs.
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from . import jit
 
 from .grid import segment_is_free
 
@@ -30,7 +30,7 @@ SQRT2 = math.sqrt(2.0)
 FAR = 1e30  # "no site": a squared distance larger than any on a grid that fits in memory
 
 
-@njit(cache=True, inline="always")
+@jit(inline="always")
 def _before(dist, a, b):
     """Whether node ``a`` comes before node ``b`` in the key ``(distance, column, row)``: nodes are
     numbered column by column (``x * rows + y``), so that the number orders the ties."""
@@ -39,7 +39,7 @@ def _before(dist, a, b):
     return da < db or (da == db and a < b)
 
 
-@njit(cache=True)
+@jit()
 def _sift_up(heap, pos, dist, k):
     node = heap[k]
     while k > 0:
@@ -54,7 +54,7 @@ def _sift_up(heap, pos, dist, k):
     pos[node] = k
 
 
-@njit(cache=True)
+@jit()
 def _sift_down(heap, pos, dist, k, size):
     node = heap[k]
     while True:
@@ -83,7 +83,7 @@ def fill_distance_tree(free, gx, gy, tree, sx=-1, sy=-1):
     _fill_distance_tree(free, int(gx), int(gy), tree, int(sx), int(sy))
 
 
-@njit(cache=True, nogil=True)
+@jit(nogil=True)
 def _fill_distance_tree(free, gx, gy, tree, sx, sy):
     """Dijkstra from the free cell ``(gx, gy)`` over the free cells of ``free``.
 
@@ -159,7 +159,7 @@ def _fill_distance_tree(free, gx, gy, tree, sx, sy):
                         _sift_up(heap, pos, dist, k)
 
 
-@njit(cache=True, nogil=True)
+@jit(nogil=True)
 def flood(free, x, y):
     """The free cells joined to the free cell ``(x, y)`` by sides: bool, the shape of ``free``."""
     rows, cols = free.shape
@@ -183,7 +183,7 @@ def flood(free, x, y):
     return seen
 
 
-@njit(cache=True, nogil=True)
+@jit(nogil=True)
 def straight_path(free, tree, ax, ay, sx, sy, bx, by):
     """A free path from ``a`` to ``b`` along a distance tree, straightened by line of sight.
 
@@ -234,7 +234,7 @@ def straight_path(free, tree, ax, ay, sx, sy, bx, by):
     return out[:count]
 
 
-@njit(cache=True)
+@jit()
 def _lower_envelope_1d(f, out, v, z):
     """Squared distance transform of one line: ``out[q] = min_p (q - p)^2 + f[p]``
     (Felzenszwalb and Huttenlocher's lower envelope of parabolas; ``v`` and ``z`` are scratch)."""
@@ -262,7 +262,7 @@ def _lower_envelope_1d(f, out, v, z):
         out[q] = (q - p) * (q - p) + f[p]
 
 
-@njit(cache=True, nogil=True)
+@jit(nogil=True)
 def squared_gaps(sites):
     """Squared Euclidean distance transform of ``sites``.
 
