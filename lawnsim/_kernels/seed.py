@@ -8,6 +8,11 @@ but the step, the free test, the bounce and the pixel mark:
 - the pixel is marked without a branch (``cut += 1 - cut_map[p]; cut_map[p] = 1``), and
   a coverage level is looked for only when the count reaches the next one;
 - checkpoints split the loop into segments instead of being tested every step;
+- the steps themselves run in a kernel of their own, :func:`_steps`, called once per stretch
+  between two coverage levels, polls or checkpoints: a small function with few live values,
+  whose loop keeps its position and step in registers (inside the walk, with its records and
+  loop nest around it, the same loop ran at 0.81x the minimal loop of
+  ``benchmarks/minimal_seed.py``; on its own, 1.21x);
 - the trace, the first-cut step of each pixel and the visit counts are written only in
   a single run (:func:`seed_walk` with a :data:`SeedRecord`); a batch passes ``None``,
   and numba compiles that version without them (a branch on them in the loop, however
@@ -117,6 +122,44 @@ def _end(tally, x, y, status):
     return status
 
 
+@kernel
+def _steps(free, cut_map, n, step, max_redraws, walker, end, next_level, record):
+    """Steps of the seed model from ``walker`` = ``(x, y, dx, dy, i, cut)`` (position and step
+    [cells], steps taken, pixels cut) until step ``end``, or until ``cut`` reaches ``next_level``
+    or a step finds no free heading: ``(moved, walker)``, ``moved`` False when trapped (``walker``
+    then holds the last position).
+
+    A kernel of its own, not inlined into :func:`seed_walk`: with the walk's records, loop nest
+    and level bookkeeping around it, LLVM kept the position and step on the stack; alone, in
+    registers. Measured on 2026-12-22 (``benchmarks/bench_kernels.py`` (e), 1000 runs of 2 h, one
+    thread, an AMD EPYC): the batch 0.517 -> 0.338 s CPU, 0.81x -> 1.21x the minimal loop.
+    ``record`` is ``None`` in a batch (numba compiles that version without the records)."""
+    rows, cols = free.shape
+    x, y, dx, dy, i, cut = walker
+    while i < end:
+        i += 1
+        cx = x + dx
+        cy = y + dy
+        if not _is_free(free, rows, cols, cx, cy):
+            moved, dx, dy = _bounce(free, rows, cols, x, y, step, max_redraws)
+            if not moved:
+                return False, (x, y, dx, dy, i, cut)
+            cx = x + dx
+            cy = y + dy
+        x = cx
+        y = cy
+        px = _pixel(x, n)
+        py = _pixel(y, n)
+        new = 1 - cut_map[py, px]  # the pixel is marked without a branch
+        cut_map[py, px] = True
+        cut += new
+        if record is not None:
+            _record_step(record, i, x, y, px, py, new)
+        if cut >= next_level:
+            break
+    return True, (x, y, dx, dy, i, cut)
+
+
 @entry
 def seed_walk(ground, motion, machine, tally, seed, record):
     """The seed model for ``motion.steps`` steps of ``motion.v * motion.dt`` from the start.
@@ -143,9 +186,9 @@ def seed_walk(ground, motion, machine, tally, seed, record):
 
     Notes
     -----
-    Jit-compiled with numba (``cache=True, nogil=True``, no reference counting). The
-    helpers of the step (``@hot``) are inlined into it by numba; a batch's loop calls only
-    :func:`_bounce`, when a step is blocked.
+    Jit-compiled with numba (``cache=True, nogil=True``, no reference counting). The steps
+    run in :func:`_steps`, which calls :func:`_bounce` when a step is blocked; the helpers of the
+    step (``@hot``) are inlined by numba.
     """
     np.random.seed(seed)
     free = ground.free
@@ -176,24 +219,10 @@ def seed_walk(ground, motion, machine, tally, seed, record):
                 return _end(tally, x, y, INTERRUPTED)
             chunk_end = min(segment_end, i + POLL_EVERY)
             while i < chunk_end:
-                i += 1
-                cx = x + dx
-                cy = y + dy
-                if not _is_free(free, rows, cols, cx, cy):
-                    moved, dx, dy = _bounce(free, rows, cols, x, y, step, motion.max_redraws)
-                    if not moved:
-                        return _end(tally, x, y, TRAPPED)
-                    cx = x + dx
-                    cy = y + dy
-                x = cx
-                y = cy
-                px = _pixel(x, n)
-                py = _pixel(y, n)
-                new = 1 - cut_map[py, px]  # the pixel is marked without a branch
-                cut_map[py, px] = True
-                cut += new
-                if record is not None:
-                    _record_step(record, i, x, y, px, py, new)
+                moved, (x, y, dx, dy, i, cut) = _steps(free, cut_map, n, step, motion.max_redraws,
+                                                       (x, y, dx, dy, i, cut), chunk_end, next_level, record)
+                if not moved:
+                    return _end(tally, x, y, TRAPPED)
                 if cut >= next_level:
                     level, next_level = _reach_levels(tally, level, cut, i)
         if checkpoint < n_checkpoints:
