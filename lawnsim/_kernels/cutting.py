@@ -338,12 +338,13 @@ def cut_disc(lawn, n, tally, seg, r, exact_times):
 
 
 @hot
-def cut_move(ground, motion, machine, tally, seg):
-    """Record the cuts of one straight move: the disc (:func:`cut_disc`), or the point cutter of
-    the motion."""
+def cut_move(ground, motion, machine, tally, seg, speed):
+    """Record the cuts of one straight move made at ``speed`` [cells/s] (``motion.v``, or a slip
+    episode's speed): the disc (:func:`cut_disc`, which times its cuts from ``seg``'s times), or
+    the point cutter of the motion (exact motion times its cuts from the speed)."""
     if machine.radius > 0.0:
         cut_disc(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
     elif motion.exact:
-        cut_path_pixels(ground.lawn, machine.n, cuts_of(tally), seg, motion.v, np.bool_(False))
+        cut_path_pixels(ground.lawn, machine.n, cuts_of(tally), seg, speed, np.bool_(False))
     else:
         cut_point(ground.lawn, machine.n, tally, seg.bx, seg.by, seg.t1)

@@ -42,7 +42,6 @@ from collections import namedtuple
 import numpy as np
 
 from . import hot, kernel
-from .cutting import cut_disc, cut_path_pixels, cuts_of
 from .grid import heading_is_free, point_is_free, ray_to_wall, square_is_free
 from .records import REFLECT
 
@@ -302,15 +301,3 @@ def owe_turn(motion, wander, seconds):
 def speed_factor(behaviour, wander):
     """The fraction of the speed the mower makes good: ``slip_factor`` in a slip episode, else 1."""
     return behaviour.slip_factor if wander.slip_left > 0.0 else 1.0
-
-
-@hot
-def cut_move_at(ground, motion, machine, tally, seg, speed):
-    """:func:`lawnsim._kernels.cutting.cut_move` of an exact move at ``speed`` [cells/s] (a slip
-    episode's, not ``motion.v``): the disc times its cuts from ``seg``'s times (:func:`cut_disc`,
-    which in a growth run records every pass), the point cutter from the speed. Inlined, as
-    :func:`lawnsim._kernels.cutting.cut_move` is: every exact move of the walk calls it."""
-    if machine.radius > 0.0:
-        cut_disc(ground.lawn, machine.n, tally, seg, machine.radius, motion.exact)
-    else:
-        cut_path_pixels(ground.lawn, machine.n, cuts_of(tally), seg, speed, np.bool_(False))

@@ -206,11 +206,11 @@ def seed_walk(ground, motion, machine, tally, seed, record):
     cut_map[py, px] = True
     if record is not None:
         _record_step(record, np.int64(0), x, y, px, py, np.int64(1))
-    cut = 1
+    cut = np.int64(1)
     level, next_level = _reach_levels(tally, 0, cut, 0)
 
     dx, dy = _heading(step)
-    i = 0
+    i = np.int64(0)
     n_checkpoints = tally.checkpoint_steps.shape[0]
     for checkpoint in range(n_checkpoints + 1):
         segment_end = tally.checkpoint_steps[checkpoint] if checkpoint < n_checkpoints else motion.steps

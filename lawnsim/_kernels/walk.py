@@ -38,7 +38,7 @@ import numpy as np
 
 from . import entry, hot, kernel
 from .cutting import Segment, cut_move
-from .driving import cut_move_at, drift, owe_turn, piece_limit, speed_factor, start_wander, turn_seconds, with_wait
+from .driving import drift, owe_turn, piece_limit, speed_factor, start_wander, turn_seconds, with_wait
 from .grid import heading_is_free, onto_wall, point_is_free, ray_to_wall
 from .moves import (
     Drive, State, leaving_station, new_heading, random_direction, spiral_step, with_redraws, with_route_index,
@@ -57,6 +57,8 @@ POLL_EVERY = 4096  # moves between two looks at Tally.stop (and two writes of Ta
 # their clock compares with a slack relative to the run's length, above its rounding (one ulp of
 # 2.4e6 s, four weeks, is 4.7e-10 s; of 1.8e7 s, 30 weeks, 3.7e-9 s > EPS)
 CLOCK_SLACK = 1e-12
+NO_CUT = -1.0  # the speed a move returns when it cuts nothing (it stood still, or was trapped first)
+_NO_SEGMENT = Segment(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)  # the segment returned with NO_CUT
 
 Checks = namedtuple("Checks", ["checkpoint_s", "level_pixels"])
 """What a batch run reports: coverage counts at the times ``checkpoint_s`` [s] (sorted), and the
@@ -106,6 +108,17 @@ def seconds(motion, clock):
     return clock if motion.exact else clock * motion.dt
 
 
+@hot
+def _cut(ground, motion, machine, tally, seg, speed):
+    """The cuts of a move the walk made: ``seg`` at ``speed`` [cells/s] (:func:`cut_move`), nothing
+    when ``speed`` is :data:`NO_CUT`. The moves return what they cut instead of cutting it, so that
+    the cutters are inlined into the walk at three sites (here after a MOW move and after a move
+    home or back, and in today's stepped step, :func:`_plain_step`, which cuts itself for its
+    speed) instead of eight: a smaller walk to compile."""
+    if speed >= 0.0:
+        cut_move(ground, motion, machine, tally, seg, speed)
+
+
 # -- moves of the MOW phase (the driving options: lawnsim._kernels.driving) ---------------------
 
 
@@ -113,7 +126,10 @@ def seconds(motion, clock):
 def _plain_step(ground, motion, machine, plan, behaviour, tally, state, drive):
     """One step of today's mower (every driving option at its default): :func:`_mow_step` without
     what the options add to every step (a stand-still test, the slip's speed, the drift), which cost
-    a stepped point walk about 20% of its speed. Returns ``(status, state, drive)``."""
+    a stepped point walk about 20% of its speed. Returns ``(status, state, drive)``.
+
+    It cuts its step itself, unlike the other moves (:func:`_cut`): a stepped point walk with a
+    battery ran at 0.93x its speed when the walk cut the step instead (``bench_versions.py``)."""
     step = motion.v * motion.dt
     x0 = state.x
     y0 = state.y
@@ -161,7 +177,7 @@ def _plain_step(ground, motion, machine, plan, behaviour, tally, state, drive):
                           bounces_left, clear)
     clock = state.clock + 1.0
     t = clock * motion.dt
-    cut_move(ground, motion, machine, tally, Segment(x0, y0, x, y, t - motion.dt, t))
+    cut_move(ground, motion, machine, tally, Segment(x0, y0, x, y, t - motion.dt, t), motion.v)
     state = State(x, y, ux, uy, clock)
     record_position(motion, tally, state)
     return OK, state, drive
@@ -173,12 +189,13 @@ def _mow_step(ground, motion, machine, plan, behaviour, tally, mover):
     obstacle by the bounce rule. With the driving options (``docs/model.md``, "Driving") the mower
     stands still while a turn takes time, steps at the slip episode's speed and its heading drifts
     after a straight step; today's mower (:data:`lawnsim.driving.TODAYS_DRIVING`) does none
-    of these. Returns ``(status, mover)``."""
+    of these. Returns ``(status, mover, seg, speed)``: the move's :data:`Segment` for the walk to cut
+    at ``speed`` [cells/s] (:func:`_cut`), ``speed`` :data:`NO_CUT` when it cuts nothing."""
     state, drive, wander = mover
     if wander.wait > 0.0:  # turning on the spot: a step standing still, cutting nothing new
         state = State(state.x, state.y, state.ux, state.uy, state.clock + 1.0)
         record_position(motion, tally, state)
-        return OK, Mover(state, drive, with_wait(wander, wander.wait - 1.0))
+        return OK, Mover(state, drive, with_wait(wander, wander.wait - 1.0)), _NO_SEGMENT, NO_CUT
     step = motion.v * motion.dt * speed_factor(behaviour, wander)
     x0 = state.x
     y0 = state.y
@@ -208,7 +225,7 @@ def _mow_step(ground, motion, machine, plan, behaviour, tally, mover):
             found, turned, drive = new_heading(ground, motion, machine, plan, behaviour, tally,
                                                State(x, y, ux, uy, state.clock), drive, step)
             if not found:
-                return TRAPPED, Mover(state, drive, wander)
+                return TRAPPED, Mover(state, drive, wander), _NO_SEGMENT, NO_CUT
             if behaviour.turn_speed > 0.0:  # the turn takes time: stand still for it first
                 wander = owe_turn(motion, wander, turn_seconds(behaviour, ux, uy, turned.ux, turned.uy))
                 if wander.wait > 0.0:
@@ -229,21 +246,23 @@ def _mow_step(ground, motion, machine, plan, behaviour, tally, mover):
                           bounces_left, clear)
     clock = state.clock + 1.0
     t = clock * motion.dt
+    speed = NO_CUT
     if not stand:
-        cut_move(ground, motion, machine, tally, Segment(x0, y0, x, y, t - motion.dt, t))
+        speed = motion.v
         if behaviour.drifts and not moved:  # a straight step: the heading drifts, slip and random turns
             ux, uy, wander, turning = drift(behaviour, ux, uy, wander, step)
             if turning > 0.0:
                 wander = owe_turn(motion, wander, turning)
     state = State(x, y, ux, uy, clock)
     record_position(motion, tally, state)
-    return OK, Mover(state, drive, wander)
+    return OK, Mover(state, drive, wander), Segment(x0, y0, x, y, t - motion.dt, t), speed
 
 
 @hot
-def drive_to(ground, motion, machine, tally, state, tx, ty, t_end):
+def drive_to(motion, tally, state, tx, ty, t_end):
     """Exact motion: drive straight toward ``(tx, ty)`` until it is reached or the clock reaches
-    ``t_end`` [s]. Returns ``(state, reached)``."""
+    ``t_end`` [s]. Returns ``(state, reached, seg)``, ``seg`` the move's :data:`Segment` for the
+    caller to cut at ``motion.v``."""
     reached = False
     x = state.x
     y = state.y
@@ -260,26 +279,24 @@ def drive_to(ground, motion, machine, tally, state, tx, ty, t_end):
             ty = y + (ty - y) * frac
         else:  # rounded up to the whole way
             reached = True
-    cut_move(ground, motion, machine, tally, Segment(x, y, tx, ty, t, t + dt_move))
     state = State(tx, ty, state.ux, state.uy, t + dt_move)
     record_position(motion, tally, state)
-    return state, reached
+    return state, reached, Segment(x, y, tx, ty, t, t + dt_move)
 
 
 @hot
-def _route_exact(ground, motion, machine, plan, tally, state, drive, t_end):
+def _route_exact(motion, plan, tally, state, drive, t_end):
     """Exact motion along a route: one straight move toward its next waypoint, ending there or at
-    ``t_end`` [s]. Returns ``(state, drive)``."""
+    ``t_end`` [s]. Returns ``(state, drive, seg, speed)`` (:func:`_mow_step`)."""
     if t_end - state.clock <= EPS:
-        return state, drive
+        return state, drive, _NO_SEGMENT, NO_CUT
     index = drive.route_index
-    state, reached = drive_to(ground, motion, machine, tally, state, plan.route[index, 0], plan.route[index, 1],
-                              t_end)
+    state, reached, seg = drive_to(motion, tally, state, plan.route[index, 0], plan.route[index, 1], t_end)
     if reached:
         index += 1
         if index == plan.route.shape[0]:
             index = 1  # the route is closed: its last point is its first
-    return state, with_route_index(drive, index)
+    return state, with_route_index(drive, index), seg, motion.v
 
 
 @hot
@@ -297,11 +314,12 @@ def _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end):
     With the driving options (``docs/model.md``, "Driving") a turn that takes time is a move
     standing still, and when the heading drifts a move also ends at the end of a chord, at a
     random turn and at the start or the end of a slip episode (today's mower,
-    :data:`lawnsim.driving.TODAYS_DRIVING`: none of these). Returns ``(status, mover)``."""
+    :data:`lawnsim.driving.TODAYS_DRIVING`: none of these). Returns ``(status, mover, seg, speed)``
+    (:func:`_mow_step`)."""
     state, drive, wander = mover
     if plan.code == ROUTE:
-        state, drive = _route_exact(ground, motion, machine, plan, tally, state, drive, t_end)
-        return OK, Mover(state, drive, wander)
+        state, drive, seg, speed = _route_exact(motion, plan, tally, state, drive, t_end)
+        return OK, Mover(state, drive, wander), seg, speed
     x = state.x
     y = state.y
     t = state.clock
@@ -309,11 +327,12 @@ def _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end):
         before = state
         found, state, drive = new_heading(ground, motion, machine, plan, behaviour, tally, state, drive, 0.0)
         if not found:
-            return TRAPPED, Mover(state, drive, wander)
+            return TRAPPED, Mover(state, drive, wander), _NO_SEGMENT, NO_CUT
         if behaviour.turn_speed > 0.0:  # the turn takes time: stand still for it, then move
             turning = turn_seconds(behaviour, before.ux, before.uy, state.ux, state.uy)
             if turning > 0.0:
-                return OK, Mover(stand_still(motion, tally, state, min(turning, t_end - t)), drive, wander)
+                return (OK, Mover(stand_still(motion, tally, state, min(turning, t_end - t)), drive, wander),
+                        _NO_SEGMENT, NO_CUT)
     ux = state.ux
     uy = state.uy
     speed = motion.v * speed_factor(behaviour, wander)
@@ -330,13 +349,13 @@ def _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end):
     if axis == -1:
         bx, by = onto_wall(ground.free, bx, by)
     dt_move = length / speed
-    cut_move_at(ground, motion, machine, tally, Segment(x, y, bx, by, t, t + dt_move), speed)
+    seg = Segment(x, y, bx, by, t, t + dt_move)
     if length > 0.0:
         drive = with_redraws(drive, 0)
-    else:  # a zero-length move (a heading grazing a corner) counts as a redraw
+    else:  # a zero-length move (a heading grazing a corner) counts as a redraw; it still cuts
         drive = with_redraws(drive, drive.redraws + 1)
         if drive.redraws > motion.max_redraws:
-            return TRAPPED, Mover(state, drive, wander)
+            return TRAPPED, Mover(state, drive, wander), seg, speed
     state = State(bx, by, ux, uy, t + dt_move)
     record_position(motion, tally, state)
     if behaviour.drifts and length > 0.0:
@@ -344,18 +363,19 @@ def _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end):
         state = State(bx, by, ux, uy, state.clock)
         if turning > 0.0 and t_end - state.clock > EPS:
             state = stand_still(motion, tally, state, min(turning, t_end - state.clock))
-    return OK, Mover(state, drive, wander)
+    return OK, Mover(state, drive, wander), seg, speed
 
 
 @hot
 def mow(ground, motion, machine, plan, behaviour, tally, mover, t_end):
     """One move of the MOW phase: a step (:func:`_mow_step`), or a straight move ending by ``t_end``
-    [clock] (:func:`_mow_exact`); today's mower steps by :func:`_plain_step`. Returns ``(status, mover)``."""
+    [clock] (:func:`_mow_exact`); today's mower steps by :func:`_plain_step`. Returns ``(status, mover,
+    seg, speed)``: what the move cuts, for the walk to cut (:func:`_cut`)."""
     if motion.exact:
         return _mow_exact(ground, motion, machine, plan, behaviour, tally, mover, t_end)
     if not behaviour.active:  # today's mower: the lean step (the same moves, bit for bit)
         status, state, drive = _plain_step(ground, motion, machine, plan, behaviour, tally, mover.state, mover.drive)
-        return status, Mover(state, drive, mover.wander)
+        return status, Mover(state, drive, mover.wander), _NO_SEGMENT, NO_CUT  # it cut its step itself
     return _mow_step(ground, motion, machine, plan, behaviour, tally, mover)
 
 
@@ -363,20 +383,21 @@ def mow(ground, motion, machine, plan, behaviour, tally, mover, t_end):
 
 
 @hot
-def follow(ground, motion, machine, tally, state, n_path, target):
+def follow(motion, tally, state, n_path, target):
     """One move along the way home or back (``tally.path[:n_path]``): a step, or a straight move
-    to the next waypoint. Returns ``(state, target)``, the waypoint to head for next."""
+    to the next waypoint. Returns ``(state, target, seg)``: the waypoint to head for next, and the
+    move's :data:`Segment` for the walk to cut at ``motion.v``."""
     if motion.exact:
-        state, reached = drive_to(ground, motion, machine, tally, state, tally.path[target, 0], tally.path[target, 1],
-                                  motion.duration)
-        return state, target + 1 if reached else target
+        state, reached, seg = drive_to(motion, tally, state, tally.path[target, 0], tally.path[target, 1],
+                                       motion.duration)
+        return state, target + 1 if reached else target, seg
     x, y, target, _ = advance(tally.path, n_path, target, state.x, state.y, motion.v * motion.dt, np.bool_(False))
     clock = state.clock + 1.0
     t = clock * motion.dt
-    cut_move(ground, motion, machine, tally, Segment(state.x, state.y, x, y, t - motion.dt, t))
+    seg = Segment(state.x, state.y, x, y, t - motion.dt, t)
     state = State(x, y, state.ux, state.uy, clock)
     record_position(motion, tally, state)
-    return state, target
+    return state, target, seg
 
 
 @hot
@@ -414,15 +435,18 @@ def edge_move(ground, motion, machine, plan, tally, state, index, t_end):
     if motion.exact:
         if t_end - state.clock <= EPS:
             return state, index
-        state, reached = drive_to(ground, motion, machine, tally, state, plan.edge[index, 0], plan.edge[index, 1],
-                                  t_end)
-        return state, index + 1 if reached else index
-    x, y, index, _ = advance(plan.edge, plan.edge.shape[0], index, state.x, state.y, motion.v * motion.dt, np.bool_(False))
-    clock = state.clock + 1.0
-    t = clock * motion.dt
-    cut_move(ground, motion, machine, tally, Segment(state.x, state.y, x, y, t - motion.dt, t))
-    state = State(x, y, state.ux, state.uy, clock)
-    record_position(motion, tally, state)
+        state, reached, seg = drive_to(motion, tally, state, plan.edge[index, 0], plan.edge[index, 1], t_end)
+        if reached:
+            index += 1
+    else:
+        x, y, index, _ = advance(plan.edge, plan.edge.shape[0], index, state.x, state.y, motion.v * motion.dt,
+                                 np.bool_(False))
+        clock = state.clock + 1.0
+        t = clock * motion.dt
+        seg = Segment(state.x, state.y, x, y, t - motion.dt, t)
+        state = State(x, y, state.ux, state.uy, clock)
+        record_position(motion, tally, state)
+    cut_move(ground, motion, machine, tally, seg, motion.v)  # one site of the cutters for both motions
     return state, index
 
 
@@ -474,7 +498,7 @@ def _start(ground, motion, machine, plan, behaviour, tally, schedule):
     record_position(motion, tally, state)
     closes = window_end(schedule, 0.0) if schedule.on else math.inf
     if closes >= 0.0:  # (a parked mower's blade does not turn)
-        cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0))
+        cut_move(ground, motion, machine, tally, Segment(state.x, state.y, state.x, state.y, 0.0, 0.0), motion.v)
     ux, uy = random_direction()
     state = State(state.x, state.y, ux, uy, 0.0)
     drive = Drive(1, 0, plan.code == SPIRAL, ground.x0, ground.y0, 0.0, 0, 0.0)
@@ -642,8 +666,10 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
                 t_end = min(t_end, closes)
             before = state.clock
             if phase == MOW:
-                status, mover = mow(ground, motion, machine, plan, behaviour, tally, Mover(state, drive, wander), t_end)
+                status, mover, seg, speed = mow(ground, motion, machine, plan, behaviour, tally,
+                                                Mover(state, drive, wander), t_end)
                 state, drive, wander = mover
+                _cut(ground, motion, machine, tally, seg, speed)
                 if status != OK:
                     break
             else:
@@ -658,7 +684,8 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
                 phase, n_path, state, drive = after_edge(ground, motion, plan, tally, state, drive, battery, resume)
                 target = np.int64(0)
         elif phase == HOME or phase == BACK:
-            state, target = follow(ground, motion, machine, tally, state, n_path, target)
+            state, target, seg = follow(motion, tally, state, n_path, target)
+            _cut(ground, motion, machine, tally, seg, motion.v)
             if target >= n_path and end - state.clock > slack:  # home: charge; back: mow on
                 phase = CHARGE if phase == HOME else MOW
                 charge_left = charge_due  # (read while charging only)
