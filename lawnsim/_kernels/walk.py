@@ -615,10 +615,8 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     Parameters
     ----------
     ground, motion, machine, plan, behaviour, tally
-        The records of :mod:`lawnsim._kernels.records` (``behaviour``
-        :data:`lawnsim.driving.TODAYS_DRIVING` for today's mower; ``tally.sward``
-        :data:`lawnsim._kernels.records.NO_SWARD` when no growth is recorded): one compiled walk
-        for every option, growth runs included.
+        The records of :mod:`lawnsim._kernels.records` (``behaviour`` ``TODAYS_DRIVING`` for today's
+        mower, ``tally.sward`` ``NO_SWARD`` without growth): one compiled walk for every option.
     seed : int
         Seed of numba's MT19937 for this run.
     schedule : Schedule
@@ -628,10 +626,10 @@ def walk(ground, motion, machine, plan, behaviour, tally, seed, schedule):
     Returns
     -------
     status : int
-        ``OK``; ``TRAPPED`` (``tally.final`` holds where); ``TRACE_FULL`` or ``EVENTS_FULL``
-        when a kept trace or event list did not fit (their counts are in ``tally.counter``:
-        run again with larger buffers); ``INTERRUPTED`` when ``tally.stop`` was set;
-        ``TOO_MANY_MOVES`` when an exact run made ``motion.max_moves`` moves.
+        ``OK``; ``TRAPPED`` (``tally.final`` holds where); ``TRACE_FULL`` or ``EVENTS_FULL`` when a
+        kept trace or event list did not fit (their counts are in ``tally.counter``: run again with
+        larger buffers); ``INTERRUPTED`` when ``tally.stop`` was set; ``TOO_MANY_MOVES`` when an
+        exact run made ``motion.max_moves`` moves.
     """
     np.random.seed(seed)
     end = motion.duration if motion.exact else float(motion.steps)
