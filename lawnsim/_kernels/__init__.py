@@ -34,10 +34,12 @@ growth
     Grass growth: heights from last-cut times, their integrals, samples of the lawn.
 weeks
     Multi-week grass-growth runs in parallel (on Python threads, as the walk's batch).
+compiler
+    The pipeline numba compiles every kernel with: its own, with a faster inliner.
 
 Every kernel is compiled by :class:`lawnsim._kernels.compiler.Pipeline` (:func:`jit`): numba's
-own pipeline, whose inliner copies a callee once instead of once per block (a cold compile about
-a quarter shorter). Kernels that neither allocate nor return arrays are compiled with numba's NRT
+own pipeline, whose inliner copies a callee once instead of twice, block by block (a cold
+``lawnsim warmup`` 47-49 s of CPU instead of 56-57 s, :mod:`lawnsim._kernels.compiler`). Kernels that neither allocate nor return arrays are compiled with numba's NRT
 (reference counting) switched off (:data:`kernel`): numba otherwise increments and
 decrements an atomic reference count of every array argument at every call, which
 measured about 6x the cost of the work itself in the walk's inner loop

@@ -7,9 +7,10 @@ untyped IR (inlining the callee's own callees first) and hands it to
 block at a time. Each block's copy copies the callee's whole scope again (every variable of
 the callee and of all it inlined), so one inline costs (blocks) x (variables): quadratic in the
 callee's size. For the walk, whose ``mow`` alone holds three kinds of move, every cutter and
-every bounce rule, those copies were about 14 of the 60 CPU seconds of a cold ``lawnsim
-warmup`` (``benchmarks/README.md``, "a fourth look"; numba's issues #8989 and #9204 and
-numba-cuda's #688 describe the same copies).
+every bounce rule, the inlining took 10 s (``inline_inlinables [walk]`` 7.3 s, ``[mow]`` 2.6 s)
+of a cold ``lawnsim warmup`` of 58 s CPU; with this pipeline 0.9 s, and the warmup 47-49 s
+against 56-57 s, one after the other on the same machine (``benchmarks/README.md``, "a fourth
+look"; numba's issues #8989 and #9204 and numba-cuda's #688 describe the same copies).
 
 :class:`Pipeline` is numba's default nopython pipeline (``DefaultPassBuilder``) in which that
 pass is :class:`InlineOnce`: the same pass with an ``inline_ir`` that deep-copies the callee's
