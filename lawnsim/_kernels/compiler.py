@@ -3,8 +3,8 @@
 numba inlines a kernel compiled with ``inline="always"`` (:data:`lawnsim._kernels.hot`) into
 its caller in the pass ``InlineInlinables``: for each call site it compiles the callee's
 untyped IR (inlining the callee's own callees first) and hands it to
-``InlineWorker.inline_ir``, which, as numba 0.59-0.68 are written, deep-copies it twice, one
-block at a time. Each block's copy copies the callee's whole scope again (every variable of
+``InlineWorker.inline_ir``, which (numba 0.68.1) deep-copies it twice, one block at a
+time. Each block's copy copies the callee's whole scope again (every variable of
 the callee and of all it inlined), so one inline costs (blocks) x (variables): quadratic in the
 callee's size. For the walk, whose ``mow`` alone holds three kinds of move, every cutter and
 every bounce rule, the inlining took 10 s (``inline_inlinables [walk]`` 7.3 s, ``[mow]`` 2.6 s)
@@ -22,8 +22,8 @@ given as the unmutated original instead of a second copy (the pass discards it).
 
 The faster copy is used only with a numba whose inliner is one this module was checked against
 (:data:`CHECKED`, hashes of the sources of ``inline_ir`` and of the pass's ``run_pass``); with
-any other numba, :class:`Pipeline` is numba's default pipeline, pass for pass. Nothing outside lawnsim's
-kernels is affected: numba is not patched, the kernels name this pipeline
+any other numba, :class:`Pipeline` is numba's default pipeline, pass for pass. Nothing outside
+lawnsim's kernels is affected: numba is not patched, the kernels name this pipeline
 (``njit(pipeline_class=Pipeline)``).
 """
 
