@@ -31,6 +31,7 @@ import numpy as np
 from numba import prange
 
 from . import entry, hot, jit, kernel
+from .flags import is_set
 from .records import INTERRUPTED, OK, TRAPPED, SeedTally
 
 TWO_PI = 2.0 * math.pi
@@ -215,7 +216,7 @@ def seed_walk(ground, motion, machine, tally, seed, record):
     for checkpoint in range(n_checkpoints + 1):
         segment_end = tally.checkpoint_steps[checkpoint] if checkpoint < n_checkpoints else motion.steps
         while i < segment_end:
-            if tally.stop[0] != 0:
+            if is_set(tally.stop):
                 return _end(tally, x, y, INTERRUPTED)
             chunk_end = min(segment_end, i + POLL_EVERY)
             while i < chunk_end:

@@ -39,6 +39,7 @@ import numpy as np
 from . import entry, hot, kernel
 from .cutting import Segment, cut_move
 from .driving import drift, owe_turn, piece_limit, speed_factor, start_wander, turn_seconds, with_wait
+from .flags import is_set
 from .grid import heading_is_free, onto_wall, point_is_free, ray_to_wall
 from .moves import (
     Drive, State, leaving_station, new_heading, random_direction, spiral_step, with_redraws, with_route_index,
@@ -553,7 +554,7 @@ def _poll(motion, tally, state, moves):
     moves, else ``OK``."""
     if moves % POLL_EVERY == 0:
         tally.progress[0] = np.int64(state.clock)  # for a progress bar: how far the clock has got
-        if tally.stop[0] != 0:
+        if is_set(tally.stop):
             return INTERRUPTED
     if motion.exact and moves > motion.max_moves:
         return TOO_MANY_MOVES
