@@ -36,6 +36,8 @@ weeks
     Multi-week grass-growth runs in parallel (on Python threads, as the walk's batch).
 compiler
     The pipeline numba compiles every kernel with: its own, with a faster inliner.
+flags
+    The stop flag another thread sets, read with an atomic load.
 
 Every kernel is compiled by :class:`lawnsim._kernels.compiler.Pipeline` (:func:`jit`): numba's
 own pipeline, whose inliner copies a callee once instead of twice, block by block (a cold
